@@ -117,7 +117,9 @@ class Simulation {
   bool steadyReached_ = false;
   bool restarted_ = false;
   double steadyChange_ = 1.0;
-  std::vector<double> steadyReference_;  ///< the last cell-averaged velocity field (3 per cell)
+  std::vector<double> steadyReference_;  ///< the last cell-averaged velocity field, or window mean (3 per cell)
+  std::vector<double> steadyWindowSum_;  ///< sum of the sampled fields in the current window (sample_every > 0)
+  long steadyWindowSamples_ = 0;
 
   void buildParticles(ParamNode root);
   /// The scene's decomposition for these positions and work weights (the same on every rank).
@@ -136,9 +138,14 @@ class Simulation {
   TimeStepVote collectLimit();
   double chooseDt();
   void checkFinite() const;
-  /// Relative change of the fluid velocity field since the last call: the field is the mass-weighted
-  /// mean velocity V_c on a grid of cells over the domain, the change sqrt(sum_c |V_c - V_c,ref|^2 /
-  /// sum_c |V_c|^2); the reference becomes the current field.
+  /// The fluid velocity field: the mass-weighted mean velocity V_c on a grid of cells over the domain
+  /// (3 per cell; collective).
+  std::vector<double> cellVelocityField() const;
+  /// Adds the current field to the window sum (steady_state.sample_every > 0; collective).
+  void sampleVelocityField();
+  /// Relative change of the velocity field since the last call, sqrt(sum_c |V_c - V_c,ref|^2 /
+  /// sum_c |V_c|^2), V_c the current field or, with sample_every > 0, the mean of the samples of the
+  /// window just ended (which then restarts); the reference becomes V_c.
   double velocityChange();
   void writeSnapshotNow();
   void writeTextFile(const std::string& name, const std::string& text) const;

@@ -174,13 +174,16 @@ RunSummary Simulation::run() {
     }
     if (scene_.output.everySteps > 0 && step_ % scene_.output.everySteps == 0) output = true;
     bool steady = false;
+    if (scene_.time.steadyTolerance > 0 && scene_.time.steadySampleEvery > 0 && step_ % scene_.time.steadySampleEvery == 0)
+      sampleVelocityField();
     if (scene_.time.steadyTolerance > 0 && step_ % scene_.time.steadyEvery == 0) {
       steadyChange_ = velocityChange();
       steady = steadyChange_ < scene_.time.steadyTolerance;
       if (rank_ == 0 && !options_.quiet)
-        std::printf("steady-state check at step %ld, t = %.6g %s: relative change of the velocity field over %ld steps %.3e (tolerance %.1e)\n",
-                    step_, time_, scene_.units.time.c_str(), scene_.time.steadyEvery, steadyChange_,
-                    scene_.time.steadyTolerance);
+        std::printf("steady-state check at step %ld, t = %.6g %s: relative change of the %s over %ld steps %.3e (tolerance %.1e)\n",
+                    step_, time_, scene_.units.time.c_str(),
+                    scene_.time.steadySampleEvery > 0 ? "window-mean velocity field" : "velocity field",
+                    scene_.time.steadyEvery, steadyChange_, scene_.time.steadyTolerance);
       if (steady) steadyReached_ = true;
     }
     const bool last = steady || !(time_ < scene_.time.end - endTol && step_ < scene_.time.maxSteps);
@@ -298,7 +301,7 @@ void Simulation::writeErrors(const RunSummary& s) const {
   writeTextFile("errors.yaml", out.str());
 }
 
-double Simulation::velocityChange() {
+std::vector<double> Simulation::cellVelocityField() const {
   const int n = scene_.time.steadyCells, d = scene_.dimension;
   const std::size_t cells = static_cast<std::size_t>(n) * (d >= 2 ? n : 1) * (d >= 3 ? n : 1);
   std::vector<double> local(4 * cells, 0.0), field(4 * cells, 0.0);  // sum m v (3), sum m
@@ -318,6 +321,26 @@ double Simulation::velocityChange() {
   for (std::size_t c = 0; c < cells; ++c)
     if (field[4 * c + 3] > 0)
       for (int a = 0; a < 3; ++a) mean[3 * c + static_cast<std::size_t>(a)] = field[4 * c + static_cast<std::size_t>(a)] / field[4 * c + 3];
+  return mean;
+}
+
+void Simulation::sampleVelocityField() {
+  const std::vector<double> field = cellVelocityField();
+  if (steadyWindowSum_.empty()) steadyWindowSum_.assign(field.size(), 0.0);
+  for (std::size_t k = 0; k < field.size(); ++k) steadyWindowSum_[k] += field[k];
+  ++steadyWindowSamples_;
+}
+
+double Simulation::velocityChange() {
+  std::vector<double> mean;
+  if (scene_.time.steadySampleEvery > 0) {  // the mean over the window just ended
+    mean = steadyWindowSum_;
+    for (double& value : mean) value /= static_cast<double>(std::max(steadyWindowSamples_, 1L));
+    steadyWindowSum_.assign(mean.size(), 0.0);
+    steadyWindowSamples_ = 0;
+  } else {
+    mean = cellVelocityField();
+  }
   double change = 0.0, size = 0.0;
   const bool first = steadyReference_.empty();
   for (std::size_t k = 0; k < mean.size(); ++k) {

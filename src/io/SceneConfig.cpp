@@ -132,6 +132,9 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
     if (cfg.time.steadyEvery <= 0) steady.fail("every_steps", "must be positive");
     cfg.time.steadyCells = steady.get<int>("cells", 20);
     if (cfg.time.steadyCells < 1 || cfg.time.steadyCells > 1000) steady.fail("cells", "must be between 1 and 1000");
+    cfg.time.steadySampleEvery = steady.get<long>("sample_every", 0L);
+    if (cfg.time.steadySampleEvery < 0 || cfg.time.steadySampleEvery > cfg.time.steadyEvery)
+      steady.fail("sample_every", "must be between 0 (off) and every_steps (" + std::to_string(cfg.time.steadyEvery) + ")");
   }
 
   if (root.has("output")) {

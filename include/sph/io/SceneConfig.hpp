@@ -44,6 +44,7 @@ struct TimeConfig {
   double steadyTolerance = 0.0;  ///< stop when the relative change of the velocity field over a window is below this (0: off)
   long steadyEvery = 0;          ///< the window, in steps
   int steadyCells = 20;          ///< the velocity field is the mass-weighted mean velocity on this many cells per axis
+  long steadySampleEvery = 0;    ///< >0: compare window means of the field sampled every this many steps (0: instantaneous fields)
 };
 
 struct OutputConfig {
