@@ -128,6 +128,22 @@ def _interp_line(coord, field, at, axis):
     return (1.0 - t) * a + t * b
 
 
+def velocity_at(sol, x, y):
+    """(u, v) of the solution bilinearly interpolated at points (x, y) in units of L (arrays of the
+    same shape; points outside the unit square are clipped onto it)."""
+    xs, ys = sol["x"], sol["y"]
+    x, y = np.clip(np.asarray(x, float), 0.0, 1.0), np.clip(np.asarray(y, float), 0.0, 1.0)
+    i = np.clip(np.searchsorted(xs, x) - 1, 0, len(xs) - 2)
+    j = np.clip(np.searchsorted(ys, y) - 1, 0, len(ys) - 2)
+    tx, ty = (x - xs[i]) / (xs[i + 1] - xs[i]), (y - ys[j]) / (ys[j + 1] - ys[j])
+
+    def bilinear(f):
+        return ((1 - tx) * (1 - ty) * f[j, i] + tx * (1 - ty) * f[j, i + 1]
+                + (1 - tx) * ty * f[j + 1, i] + tx * ty * f[j + 1, i + 1])
+
+    return bilinear(sol["u"]), bilinear(sol["v"])
+
+
 def centreline_profiles(sol):
     """dict(y, u): u/U along the vertical centre line x = 0.5; dict(x, v): v/U along y = 0.5."""
     return dict(y=sol["y"].copy(), u=_interp_line(sol["x"], sol["u"], 0.5, 1),

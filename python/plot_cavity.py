@@ -74,13 +74,49 @@ def sph_profiles(snap, length, lid_velocity, ys, xs):
     return u, v, min(wu.min(), wv.min())
 
 
-def sph_vortex_centre(snap, length, lid_velocity, m=201):
-    """Vortex centre (x, y in units of L) from the stream function of the interpolated u on an
-    m x m grid over the box, and the point of least speed within 0.1 L of it."""
+def reference_profiles_like_sph(snap, ref, length, ys, xs):
+    """The reference velocity taken at every fluid particle's position and then interpolated to the
+    centre-line points exactly like the SPH field (same particles, volumes and kernel): the SPH
+    profile minus this one is the error of the particle velocities, free of the Shepard smoothing
+    (which, one-sided under the lid, alone takes ~0.05 U off u at the top sample point)."""
+    u_at, v_at = cavity_reference.velocity_at(ref, snap.pos[:, 0] / length, snap.pos[:, 1] / length)
+    values = np.column_stack([u_at, v_at])
+    half = np.full_like(ys, 0.5)
+    vol = snap.mass / snap.rho
+    u, _ = shepard(np.column_stack([half, ys]) * length, snap.pos, snap.h, vol, values)
+    v, _ = shepard(np.column_stack([xs, half]) * length, snap.pos, snap.h, vol, values)
+    return u[:, 0], v[:, 1]
+
+
+def particle_deviations(snap, ref, length, lid_velocity, band):
+    """Interpolation-free check: fluid particles within `band` (units of L) of x = L/2 (of y = L/2),
+    their u/U (v/U) against the reference at their own positions. Returns (max |du|, its y, number of
+    particles, max |dv|, its x, number)."""
+    x, y = snap.pos[:, 0] / length, snap.pos[:, 1] / length
+    u_ref, v_ref = cavity_reference.velocity_at(ref, x, y)
+    du = np.abs(snap.vel[:, 0] / lid_velocity - u_ref)
+    dv = np.abs(snap.vel[:, 1] / lid_velocity - v_ref)
+    col, row = np.abs(x - 0.5) < band, np.abs(y - 0.5) < band
+    iu, iv = np.flatnonzero(col)[np.argmax(du[col])], np.flatnonzero(row)[np.argmax(dv[row])]
+    return du[iu], y[iu], int(col.sum()), dv[iv], x[iv], int(row.sum())
+
+
+def grid_velocity(snap, length, lid_velocity, m=201):
+    """(u/U, v/U) of snap interpolated to an m x m grid over the box, indexed [j, i] (0 off the fluid)."""
     g = np.linspace(0.0, 1.0, m)
     gx, gy = np.meshgrid(g, g)  # [j, i]
     u, v, _ = sph_velocity(snap, np.column_stack([gx.ravel(), gy.ravel()]) * length, lid_velocity)
-    u, v = np.nan_to_num(u.reshape(m, m)), np.nan_to_num(v.reshape(m, m))
+    return np.nan_to_num(u.reshape(m, m)), np.nan_to_num(v.reshape(m, m))
+
+
+def vortex_centre_of_grid(u, v):
+    """Vortex centre (x, y in units of L) of a velocity field on the uniform grid of grid_velocity:
+    the minimum of the stream function psi(x, y) = int_0^y u dy' (u = 0 on the bottom wall), refined
+    by a quadratic fit, and the point of least speed within 0.1 L of it."""
+    m = u.shape[0]
+    g = np.linspace(0.0, 1.0, m)
+    gx, gy = np.meshgrid(g, g)
+    u = u.copy()
     u[0, :] = 0.0  # no-slip bottom wall
     dy = g[1] - g[0]
     psi = np.concatenate([np.zeros((1, m)), np.cumsum(0.5 * (u[1:] + u[:-1]) * dy, axis=0)])
@@ -91,6 +127,11 @@ def sph_vortex_centre(snap, length, lid_velocity, m=201):
     speed = np.where(np.hypot(gx - xc, gy - yc) < 0.1, np.hypot(u, v), np.inf)
     j0, i0 = np.unravel_index(int(np.argmin(speed)), speed.shape)
     return (xc, yc), (g[i0], g[j0])
+
+
+def sph_vortex_centre(snap, length, lid_velocity, m=201):
+    """Vortex centre of one snapshot (see vortex_centre_of_grid)."""
+    return vortex_centre_of_grid(*grid_velocity(snap, length, lid_velocity, m))
 
 
 def count_outside(paths, length):
@@ -165,7 +206,9 @@ def plot_s5(first, last, bfirst, blast, length, lid_velocity, centres, out_png):
     plt.close(fig)
 
 
-def plot_centrelines(prof, ys, xs, u_sph, v_sph, t_last, history, re, out_png):
+def plot_centrelines(prof, ys, xs, u_sph, v_sph, t_last, history, re, out_png, mean=None):
+    """mean: (u, v, u_ref_like, v_ref_like, t0): the time-mean SPH profiles over the steady window
+    from t0 and the reference interpolated like SPH (same particles and kernel), drawn if given."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -179,11 +222,17 @@ def plot_centrelines(prof, ys, xs, u_sph, v_sph, t_last, history, re, out_png):
             ax.plot([], [], "-", c="0.75", lw=0.8, label=f"SPH, t = {history[0][0]:.3g} .. {history[-1][0]:.3g} s")
     a.plot(prof["u"], prof["y"], "r-", lw=1.5, label=f"finite-difference reference, Re = {re:g}")
     a.plot(u_sph, ys, "o", mfc="none", mec="tab:blue", ms=5, label=f"SPH, t = {t_last:.3g} s")
+    if mean is not None:
+        a.plot(mean[2], ys, "r--", lw=1.0, label="reference interpolated like SPH")
+        a.plot(mean[0], ys, "k.", ms=5, label=f"SPH, mean over t >= {mean[4]:.3g} s")
     a.set_xlabel("u / U")
     a.set_ylabel("y / L")
     a.set_title("u along the vertical centre line x = L/2")
     b.plot(prof["x"], prof["v"], "r-", lw=1.5, label=f"finite-difference reference, Re = {re:g}")
     b.plot(xs, v_sph, "o", mfc="none", mec="tab:blue", ms=5, label=f"SPH, t = {t_last:.3g} s")
+    if mean is not None:
+        b.plot(xs, mean[3], "r--", lw=1.0, label="reference interpolated like SPH")
+        b.plot(xs, mean[1], "k.", ms=5, label=f"SPH, mean over t >= {mean[4]:.3g} s")
     b.set_xlabel("x / L")
     b.set_ylabel("v / U")
     b.set_title("v along the horizontal centre line y = L/2")
@@ -204,6 +253,8 @@ def main(argv=None):
     ap.add_argument("--out", default=None, help="folder for the figures (default OUTPUT_DIR)")
     ap.add_argument("--points", type=int, default=41, help="sample points per centre line (default 41)")
     ap.add_argument("--ref-n", type=int, default=129, help="reference grid nodes per side (default 129)")
+    ap.add_argument("--window-from", type=float, default=None,
+                    help="snapshots at t >= this [s] form the steady window (default: the last half of the run)")
     args = ap.parse_args(argv)
     paths = sorted(glob.glob(os.path.join(args.output_dir, "snapshot_*.h5")))
     if not paths:
@@ -239,7 +290,40 @@ def main(argv=None):
 
     plot_s5(first, last, read_boundary(paths[0]), read_boundary(paths[-1]), L, U,
             ((xc, yc), (xr, yr)), os.path.join(out_dir, "cavity_S5.png"))
-    plot_centrelines(prof, ys, xs, u_sph, v_sph, last.time, history, args.re, os.path.join(out_dir, "cavity_centrelines.png"))
+
+    # the steady window: every snapshot from --window-from on, each checked on its own, and the
+    # time-mean of their profiles
+    t0 = args.window_from if args.window_from is not None else 0.5 * last.time
+    window = [p for p in paths if sph_snapshot.read_snapshot(p).time >= t0 - 1e-12]
+    band = 0.75 * L / np.sqrt(len(last.ids)) / L  # 0.75 dx: the two particle columns next to the line
+    per_snapshot, mean_u, mean_v, mean_ur, mean_vr = [], 0.0, 0.0, 0.0, 0.0
+    mean_grid_u, mean_grid_v = 0.0, 0.0
+    for p in window:
+        snap = sph_snapshot.read_snapshot(p)
+        su, sv, _ = sph_profiles(snap, L, U, ys, xs)
+        ru, rv = reference_profiles_like_sph(snap, ref, L, ys, xs)
+        pu = particle_deviations(snap, ref, L, U, band)
+        gu, gv = grid_velocity(snap, L, U)
+        (cx, cy), _ = vortex_centre_of_grid(gu, gv)
+        mean_grid_u, mean_grid_v = mean_grid_u + gu / len(window), mean_grid_v + gv / len(window)
+        per_snapshot.append(dict(t=snap.time, du_line=float(np.nanmax(np.abs(su - u_ref))),
+                                 du_like=float(np.nanmax(np.abs(su - ru))), dv_like=float(np.nanmax(np.abs(sv - rv))),
+                                 du_particles=float(pu[0]), dv_particles=float(pu[3]),
+                                 centre=float(np.hypot(cx - xr, cy - yr))))
+        mean_u, mean_v = mean_u + su / len(window), mean_v + sv / len(window)
+        mean_ur, mean_vr = mean_ur + ru / len(window), mean_vr + rv / len(window)
+    print(f"steady window t >= {t0:.4g} s: {len(window)} snapshots")
+    print("     t [s]  |du| line  |du| like  |dv| like  |du| part  |dv| part  centre [L]")
+    for r in per_snapshot:
+        print(f"  {r['t']:8.4g}  {r['du_line']:9.4f}  {r['du_like']:9.4f}  {r['dv_like']:9.4f}  "
+              f"{r['du_particles']:9.4f}  {r['dv_particles']:9.4f}  {r['centre']:9.4f}")
+    worst = {k: max(r[k] for r in per_snapshot) for k in per_snapshot[0] if k != "t"}
+    mean_du_like = float(np.nanmax(np.abs(mean_u - mean_ur)))
+    mean_dv_like = float(np.nanmax(np.abs(mean_v - mean_vr)))
+    (mxc, myc), _ = vortex_centre_of_grid(mean_grid_u, mean_grid_v)
+    plot_centrelines(prof, ys, xs, u_sph, v_sph, last.time, history, args.re,
+                     os.path.join(out_dir, "cavity_centrelines.png"), (mean_u, mean_v, mean_ur, mean_vr, t0))
+    mean_centre = float(np.hypot(mxc - xr, myc - yr))
 
     iu, iv = int(np.nanargmax(du)), int(np.nanargmax(dv))
     rows = [
@@ -261,6 +345,16 @@ def main(argv=None):
         ("vortex_centre_sph_least_speed", f"[{x0:.5f}, {y0:.5f}]", "cross-check, grid point"),
         ("vortex_centre_reference", f"[{xr:.5f}, {yr:.5f}]", "units of L"),
         ("vortex_centre_distance", f"{dist:.5f}", "units of L"),
+        ("window_from", f"{t0:.6g}", f"s; {len(window)} snapshots in the steady window"),
+        ("window_max_du_vs_reference_line", f"{worst['du_line']:.5f}", "/ U, max over the window: SPH interpolated vs the reference's own line"),
+        ("window_max_du_like_for_like", f"{worst['du_like']:.5f}", "/ U, max over the window: SPH vs the reference interpolated like SPH (the target)"),
+        ("window_max_dv_like_for_like", f"{worst['dv_like']:.5f}", "/ U, the same for v on y = L/2"),
+        ("window_max_du_particles", f"{worst['du_particles']:.5f}", f"/ U, particles within {band:.4f} L of x = L/2 vs the reference at their positions"),
+        ("window_max_dv_particles", f"{worst['dv_particles']:.5f}", f"/ U, particles within {band:.4f} L of y = L/2"),
+        ("window_max_vortex_centre_distance", f"{worst['centre']:.5f}", "units of L"),
+        ("window_mean_profile_du_like_for_like", f"{mean_du_like:.5f}", "/ U, time-mean profile over the window"),
+        ("window_mean_profile_dv_like_for_like", f"{mean_dv_like:.5f}", "/ U"),
+        ("window_mean_vortex_centre", f"[{mxc:.5f}, {myc:.5f}]", f"units of L, of the time-mean field; {mean_centre:.5f} L from the reference"),
         ("max_profile_change_last_two_snapshots", "null" if change is None else f"{change:.5f}", "/ U (steadiness)"),
         ("fluid_particles_outside_box", f"[{', '.join(str(c) for c in outside)}]", "per snapshot"),
         ("fluid_particles_outside_box_max", f"{max(outside)}", None),

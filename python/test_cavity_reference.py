@@ -3,7 +3,11 @@
 import os
 import sys
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:  # ctest counts exit code 77 as skipped
+    print("numpy is not installed: skipped (bash tools/install_deps.sh --python)")
+    raise SystemExit(77)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import cavity_reference as cr  # noqa: E402
@@ -78,11 +82,24 @@ def test_quadratic_refinement():
     assert abs(s - 0.3377) < 1e-12 and abs(fm + 0.2) < 1e-12
 
 
+def test_velocity_at(sol):
+    """Bilinear interpolation: exact at the nodes, and between nodes exact for a bilinear field."""
+    x, y = sol["x"], sol["y"]
+    u, v = cr.velocity_at(sol, x[7] + 0.0 * y[:5], y[:5])
+    assert np.allclose(u, sol["u"][:5, 7]) and np.allclose(v, sol["v"][:5, 7])
+    gx, gy = np.meshgrid(x, y)
+    fake = dict(x=x, y=y, u=1.0 + 2.0 * gx - 3.0 * gy + 4.0 * gx * gy, v=-gx)
+    px, py = np.array([0.1234, 0.5, 0.987]), np.array([0.4321, 0.05, 0.999])
+    fu, fv = cr.velocity_at(fake, px, py)
+    assert np.allclose(fu, 1.0 + 2.0 * px - 3.0 * py + 4.0 * px * py, atol=1e-12) and np.allclose(fv, -px)
+
+
 def main():
     tol = 1e-8
     test_quadratic_refinement()
     sol65 = cr.solve_cavity(re=1.0, n=65, tol=tol)
     test_walls_and_velocities(sol65)
+    test_velocity_at(sol65)
     test_converged(sol65, tol)
     print(f"n = 65, Re = 1: walls, velocities and convergence ok (residual {sol65['residual']:.2e})")
 

@@ -40,3 +40,11 @@ sph_add_test(test_restart test_restart.cpp RANKS 1 2)
 sph_add_test(test_physics_terms test_physics_terms.cpp RANKS 1)
 sph_add_test(test_decomposition test_decomposition.cpp RANKS 1)
 sph_add_test(test_steady_state test_steady_state.cpp RANKS 1 2)
+
+# The Python reference solution of the cavity (python/cavity_reference.py); skipped without numpy.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME python_cavity_reference
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/test_cavity_reference.py)
+  set_tests_properties(python_cavity_reference PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -108,7 +108,12 @@ INSTANTIATE_TEST_SUITE_P(
                       // mirror images at reflective edges
                       SceneCase{"tests/scenes/periodic_2d.yaml",
                                 {"domain.periodic=[false, true]", "domain.reflective=[true, false]", "time.end=0.1"}},
-                      SceneCase{"cases/sod_cubic_spline.yaml", {"domain.reflective=[true]", "time.end=0.1"}}));
+                      SceneCase{"cases/sod_cubic_spline.yaml", {"domain.reflective=[true]", "time.end=0.1"}},
+                      // the cavity (walls of fixed particles, moving lid, Adami wall state, shifting) and
+                      // the steady-state stop of the Poiseuille start-up (periodic edge, gravity)
+                      SceneCase{"cases/cavity_adami_morris.yaml", {"time.end=0.025"}},
+                      SceneCase{"cases/cavity_adami_strain_rate.yaml", {"time.end=0.025"}},
+                      SceneCase{"tests/scenes/poiseuille_2d.yaml", {}}));
 
 TEST(Rebalancing, MovesTheCutsTowardsEqualWork) {
   // The Sod tube's left half has four times the pairs per particle of its right half, so slabs that

@@ -1,6 +1,8 @@
 // Unit tests of physics terms against analytic truths on lattices: the Lennard-Jones boundary force
 // against its formula; laminar viscosity (both formulations) against the Laplacian of a quadratic
-// shear flow; continuity density against -rho div v; XSPH on a uniform flow; buoyancy's value.
+// shear flow; continuity density against -rho div v; XSPH on a uniform flow; particle shifting on a
+// uniform and a perturbed lattice; the Adami et al. (2012) wall pressure and wall velocity against
+// direct sums; buoyancy's value.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -188,6 +190,107 @@ TEST(Buoyancy, DenseMaterialSinksWithTheDensityContrast) {
   EXPECT_DOUBLE_EQ(p.accel[5].y, -9.81 * 500.0 / 1500.0);
   EXPECT_EQ(norm(p.accel[0]), 0.0);
   EXPECT_EQ(norm(p.accel[1]), 0.0);
+}
+
+TEST(ParticleShifting, UniformLatticeStaysAndACrowdedParticleIsPushedBack) {
+  SceneConfig s = waterScene(0.0);
+  const double dx = 2.5e-5;
+  Particles p = lattice(20, dx, 1000.0, [](const Vec3&) { return Vec3{1e-3, 0, 0}; });
+  Xsph shift(0.0, false, 10.0);  // shifting only (epsilon 0)
+  NeighbourList nl = neighboursOf(p, s);
+  PhysicsContext ctx{p, nl, s};
+  shift.compute(ctx);
+  const std::size_t centre = 10 * 20 + 10;
+  // grad C = sum_j V_j grad W_ij vanishes on a uniform lattice (symmetric pairs)
+  EXPECT_LT(norm(p.xsphVel[centre]), 1e-12 * 1e-3);
+  // moved 0.3 dx towards its +x neighbour: the concentration gradient points to +x, so the shift
+  // -A h |v| grad C points back to -x
+  p.pos[centre].x += 0.3 * dx;
+  nl = neighboursOf(p, s);
+  PhysicsContext moved{p, nl, s};
+  shift.compute(moved);
+  EXPECT_LT(p.xsphVel[centre].x, 0.0);
+  EXPECT_LT(std::fabs(p.xsphVel[centre].y), 1e-9 * std::fabs(p.xsphVel[centre].x));
+  // a particle at rest is not shifted (the coefficient is A h |v|, Skillen et al. 2013)
+  p.velPred[centre] = Vec3{};
+  shift.compute(moved);
+  EXPECT_EQ(norm(p.xsphVel[centre]), 0.0);
+}
+
+/// A 16 x 16 lattice whose bottom three rows are wall (boundary) particles, Tait EOS with gamma = 1.
+Particles wallBox(SceneConfig& s, double dx) {
+  s.materials[0].eos.type = EosConfig::Type::Tait;
+  s.materials[0].eos.gamma = 1.0;
+  s.materials[0].eos.soundSpeed = 0.02;
+  Particles p = lattice(16, dx, 1000.0, [](const Vec3&) { return Vec3{}; });
+  for (std::size_t i = 0; i < p.nOwned; ++i) {
+    p.h[i] = 1.3 * dx;
+    if (p.pos[i].y < 3 * dx) p.isBoundary[i] = 1;
+  }
+  return p;
+}
+
+TEST(WallExtrapolation, WallPressureIsTheShepardMeanOfTheFluidsAndItsDensityFollows) {
+  SceneConfig s = waterScene(1e-3);
+  const double dx = 2.5e-5;
+  Particles p = wallBox(s, dx);
+  for (std::size_t i = 0; i < p.nOwned; ++i)  // a density (so pressure) varying along x and y
+    p.rho[i] = 1000.0 * (1.0 + 0.01 * p.pos[i].y / dx + 0.003 * p.pos[i].x / dx);
+  const NeighbourList nl = neighboursOf(p, s);
+  EquationOfState eos(true);
+  PhysicsContext ctx{p, nl, s};
+  ctx.refreshHalo = [](std::vector<double>&, int) {};
+  eos.compute(ctx);
+  const MaterialConfig& m = s.materials[0];
+  const double c2 = m.eos.soundSpeed * m.eos.soundSpeed;
+  int walls = 0;
+  for (std::size_t w = 0; w < p.nOwned; ++w) {
+    if (!p.isBoundary[w]) continue;
+    double sum = 0.0, weight = 0.0;  // direct sum over every fluid particle (Adami et al. 2012, eq. 27)
+    for (std::size_t f = 0; f < p.nOwned; ++f) {
+      if (p.isBoundary[f]) continue;
+      const double r = norm(p.pos[w] - p.pos[f]);
+      const double weightWf = kernelW(s.kernel.density, r, 0.5 * (p.h[w] + p.h[f]), 2);
+      sum += c2 * (p.rho[f] - m.restDensity) * weightWf;  // the fluid's Tait pressure, gamma = 1
+      weight += weightWf;
+    }
+    if (weight == 0.0) {
+      EXPECT_NEAR(p.pressure[w], c2 * (p.rho[w] - m.restDensity), 1e-12);  // out of reach: own state
+      continue;
+    }
+    ++walls;
+    EXPECT_NEAR(p.pressure[w], sum / weight, 1e-12 * std::fabs(sum / weight) + 1e-15);
+    EXPECT_NEAR(p.rho[w], m.restDensity + p.pressure[w] / c2, 1e-9);  // inverse EOS (eq. 28)
+  }
+  EXPECT_GT(walls, 16);
+}
+
+TEST(WallExtrapolation, MirroredWallVelocityKeepsTheShearOfALinearFlow) {
+  // Couette flow u = gamma (y - y_wall) over a wall at rest at y_wall = 3 dx: with the wall layers at
+  // their prescribed velocity 0 the viscous force on the first fluid rows is not zero (the rigid
+  // layers halve the shear next to the wall); with the velocity mirrored about the wall (Adami et al.
+  // 2012, eqs. 22-23) the linear profile carries on into the wall and the force nearly vanishes.
+  SceneConfig s = waterScene(1e-3);
+  const double dx = 2.5e-5, yWall = 3 * dx, gamma = 40.0;
+  Particles p = wallBox(s, dx);
+  for (std::size_t i = 0; i < p.nOwned; ++i)
+    if (!p.isBoundary[i]) p.vel[i] = p.velPred[i] = Vec3{gamma * (p.pos[i].y - yWall), 0, 0};
+  const NeighbourList nl = neighboursOf(p, s);
+  auto firstRowForce = [&](bool extrapolate) {
+    LaminarViscosity term(LaminarViscosity::Formulation::Morris, extrapolate);
+    PhysicsContext ctx{p, nl, s};
+    ctx.refreshHalo = [](std::vector<double>&, int) {};
+    for (auto& a : p.accel) a = Vec3{};
+    term.compute(ctx);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < p.nOwned; ++i)
+      if (!p.isBoundary[i] && p.pos[i].y < yWall + dx && p.pos[i].x > 4 * dx && p.pos[i].x < 12 * dx)
+        worst = std::max(worst, std::fabs(p.accel[i].x));
+    return worst;
+  };
+  const double rigid = firstRowForce(false), mirrored = firstRowForce(true);
+  EXPECT_GT(rigid, 0.0);
+  EXPECT_LT(mirrored, 0.05 * rigid) << "rigid " << rigid << ", mirrored " << mirrored;
 }
 
 }  // namespace
