@@ -38,6 +38,7 @@ time:
   dt: 5.0e-5
   end: 3.0
   progress_every: 2000
-  steady_state: {tolerance: 1.0e-4, every_steps: 2000}
+  # statistically steady: window means over 0.5 s change by less than 2.5 % (not reached by 3 s)
+  steady_state: {tolerance: 0.025, every_steps: 10000, cells: 8, sample_every: 100}
 output: {directory: output/cavity_morris, every_time: 0.5}
 decomposition: {type: slab, axis: 0}

@@ -293,4 +293,35 @@ TEST(WallExtrapolation, MirroredWallVelocityKeepsTheShearOfALinearFlow) {
   EXPECT_LT(mirrored, 0.05 * rigid) << "rigid " << rigid << ", mirrored " << mirrored;
 }
 
+TEST(ViscosityNullSpace, StrainRateFormDoesNotDampTheCheckerboardMode) {
+  // u = U (-1)^(i+j) on a lattice: every SPH first derivative sum_j V_j (u_j - u_i) grad W_ij
+  // vanishes (the neighbours at +e and -e have the same parity, grad W is odd), so the strain rate,
+  // and with it the nested strain-rate viscosity (a derivative of a derivative), is zero: this
+  // particle-scale mode is left undamped. The Morris form (one kernel derivative acting on v_ij)
+  // damps it strongly. This is why cases/cavity_adami_strain_rate.yaml is noisier than the Morris one.
+  const double mu = 1e-3, dx = 2.5e-5, U = 1e-3;
+  const int n = 24;
+  SceneConfig s = waterScene(mu);
+  Particles p = lattice(n, dx, 1000.0, [&](const Vec3& x) {
+    const int parity = (static_cast<int>(x.x / dx) + static_cast<int>(x.y / dx)) % 2;
+    return Vec3{parity ? U : -U, 0, 0};
+  });
+  const NeighbourList nl = neighboursOf(p, s);
+  auto largestInterior = [&](LaminarViscosity::Formulation f) {
+    LaminarViscosity term(f);
+    PhysicsContext ctx{p, nl, s};
+    ctx.refreshHalo = [](std::vector<double>&, int) {};
+    for (auto& a : p.accel) a = Vec3{};
+    term.compute(ctx);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < p.nOwned; ++i)
+      if (interior(p.pos[i], 9 * dx, n * dx - 9 * dx)) worst = std::max(worst, norm(p.accel[i]));
+    return worst;
+  };
+  const double morris = largestInterior(LaminarViscosity::Formulation::Morris);
+  const double strainRate = largestInterior(LaminarViscosity::Formulation::StrainRate);
+  EXPECT_GT(morris, 0.1 * mu / 1000.0 * U / (dx * dx));  // of order nu U / dx^2
+  EXPECT_LT(strainRate, 1e-9 * morris);
+}
+
 }  // namespace

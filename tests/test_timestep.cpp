@@ -38,6 +38,26 @@ TEST_P(SeedStepRefused, FixedStepOfTheSeedIsRefused) {
 INSTANTIATE_TEST_SUITE_P(AllKernels, SeedStepRefused,
                          ::testing::Values("gaussian", "cubic_spline", "quartic", "spiky", "wendland_c2"));
 
+TEST(TimeStep, SeedCavityLennardJonesRangeIsCaughtByTheBodyForceLimit) {
+  // SCENES.md section 2: with r0 = 2e-5 m the first fluid row (1.25e-5 m from the wall) feels
+  // ~2e5 m/s^2, so 0.25 sqrt(h / |a|) ~ 2e-6 s and the seed's fixed 5e-5 s step must be refused.
+  ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/cavity_seed_r0_2e-5.yaml");
+  t.applyOverride("time.mode=fixed");
+  try {
+    Simulation sim(MPI_COMM_WORLD, t, kQuiet);
+    FAIL() << "the fixed step 5e-5 s was accepted with r0 = 2e-5 m";
+  } catch (const SceneError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("boundary_force"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("5e-05 s"), std::string::npos) << msg;
+  }
+  // as shipped (adaptive) it starts, at a step below the body-force limit
+  ParamTree adaptive = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/cavity_seed_r0_2e-5.yaml");
+  Simulation sim(MPI_COMM_WORLD, adaptive, kQuiet);
+  EXPECT_EQ(sim.stabilityLimit().limit, "boundary_force");
+  EXPECT_LT(sim.stabilityLimit().dt, 5e-6);
+}
+
 TEST(TimeStep, LimitValueInMessageIsTheComputedLimit) {
   ParamTree ok = sodScene({"time.dt=0.001"});
   Simulation sim(MPI_COMM_WORLD, ok, kQuiet);
