@@ -23,12 +23,13 @@
 #  * Lennard-Jones backstop D = 1e-5 m^2/s^2 with r0 = dx (the wall lattice spacing, so no fluid
 #    particle slips between two wall particles): the book's D = 0.01 makes the corner particle rattle
 #    at up to 13 U; D = 1e-5 is the weakest that kept every particle in the box over 3 s.
-# Measured (1 rank, 3 s in 151 s, snapshots every 0.1 s, t >= 0.5 s): centre-line |u - u_ref| <=
-# 0.027 U (median 0.011 U) at y = 0.05..0.95 L and <= 0.027 U over the whole line against the
-# reference interpolated like the SPH field; vortex centre within 0.052 L (median 0.014 L) of the
-# reference (0.502, 0.765) L, y within 0.006 L (its x wanders, psi is flat along x there).
-# python/plot_cavity.py reports 0.04-0.08 U at its top sample point, y = 0.988 L: 0.05 U of that is
-# the one-sided Shepard interpolation below the lid (it also gives 0.05 U for the exact field).
+# Measured (2 ranks; python/plot_cavity.py, window 0.75-1.5 s): stops at 1.5 s (window-mean change
+# 0.019; 86 s wall); centre-line deviation from the reference interpolated like SPH <= 0.025 U (u) and
+# 0.015 U (v), particles next to the centre lines <= 0.032 U off the reference at their positions,
+# vortex centre within 0.033 L (time-mean field: 0.013 L); run on to 3 s the same holds (0.027 U,
+# 0.016 U, centre <= 0.053 L per snapshot, 0.002 L time-mean). No particle leaves the box.
+# python/plot_cavity.py's 'du line' (SPH line against the reference's own line) is 0.05-0.08 U at the
+# top sample point, y = 0.99 L: the one-sided Shepard interpolation below the lid.
 scene: cavity_adami_morris
 dimension: 2
 units: {length: m, mass: kg, time: s}

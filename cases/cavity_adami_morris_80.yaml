@@ -5,8 +5,9 @@
 # rho0 and drops where the downstream corner expands the fluid to rho ~ 720); Lennard-Jones D = 1e-4
 # m^2/s^2 (D = 1e-5 let a particle into the lid at the downstream corner at t = 0.34 s: the corner
 # pressure ~ mu U / r grows as dx shrinks); the steady-state check every 5000 steps (0.1 s).
-# Measured (1 rank, 8.2 min for 1 s on a shared 2-core machine): centre-line |u - u_ref| <= 0.022 U
-# over the whole line, vortex centre within 0.013 L of the reference from t = 0.5 s on.
+# Measured (2 ranks, 476 s wall): steady at 1.5 s (window-mean change 0.008); over 0.75-1.5 s the
+# centre lines are within 0.020 U (u) / 0.012 U (v) of the reference interpolated like SPH (time-mean
+# 0.003 U), particles next to the lines within 0.032 U, vortex centre within 0.038 L (time-mean 0.015 L).
 scene: cavity_adami_morris_80
 dimension: 2
 units: {length: m, mass: kg, time: s}

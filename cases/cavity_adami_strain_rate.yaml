@@ -24,11 +24,11 @@
 #  * Lennard-Jones backstop D = 1e-5 m^2/s^2 with r0 = dx (the wall lattice spacing, so no fluid
 #    particle slips between two wall particles): the book's D = 0.01 makes the corner particle rattle
 #    at up to 13 U; D = 1e-5 is the weakest that kept every particle in the box over 3 s.
-# Measured (1 rank, 3 s in 130 s, snapshots every 0.1 s, t >= 0.5 s): centre-line |u - u_ref| <=
-# 0.069 U (median 0.029 U) at y = 0.05..0.95 L, 0.10-0.15 U at the top fluid row (the strain-rate
-# form, a first derivative of a first derivative, does not damp the particle-scale velocity noise
-# under the lid); vortex centre within 0.071 L (median 0.022 L); targets met in 22 of 26 snapshots
-# on the interior points, in none with the top row.
+# Measured (2 ranks, 3 s in 80 s; python/plot_cavity.py --window-from 1, 21 snapshots): like-for-like
+# centre-line deviation up to 0.091 U (u) / 0.046 U (v), particles next to the centre line up to
+# 0.55 U off (particle-scale noise under the lid: the strain-rate form, a derivative of a derivative,
+# does not see the checkerboard mode; tests/test_physics_terms.cpp), vortex centre within 0.071 L
+# (time-mean field: 0.054 U, 0.030 L). The target is NOT met; no particle leaves the box.
 scene: cavity_adami_strain_rate
 dimension: 2
 units: {length: m, mass: kg, time: s}

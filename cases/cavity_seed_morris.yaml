@@ -55,9 +55,8 @@ time:
   dt: 5.0e-5
   end: 3.0
   progress_every: 2000
-  # relative change of the 8 x 8 cell-averaged velocity over 2000 steps (0.1 s): 0.15-0.2 in the
-  # transient (t < 0.3 s), then 0.04-0.11 (drift of the vortex and particle noise); 0.04 is first
-  # reached at t = 2.5 s in the measured run (0.05 would stop it at 0.6 s, during the drift)
-  steady_state: {tolerance: 0.04, every_steps: 2000, cells: 8}
+  # statistically steady: window means over 0.5 s (sampled every 100 steps) change by less than
+  # 2.5 %; measured on 2 ranks: 0.144 (1 s), 0.058, 0.032, 0.028, 0.022 (3 s)
+  steady_state: {tolerance: 0.025, every_steps: 10000, cells: 8, sample_every: 100}
 output: {directory: output/cavity_seed_morris, every_time: 0.1}
 decomposition: {type: slab, axis: 0}

@@ -56,8 +56,8 @@ time:
   dt: 5.0e-5
   end: 3.0
   progress_every: 2000
-  # relative change of the 8 x 8 cell-averaged velocity over 2000 steps (0.1 s): 0.2 in the transient,
-  # then a particle-noise floor of 0.05-0.16 (median 0.12); 0.1 is first reached at t = 1.5 s
-  steady_state: {tolerance: 0.1, every_steps: 2000, cells: 8}
+  # statistically steady: window means over 0.5 s (sampled every 100 steps) change by less than
+  # 2.5 % (the strain-rate form's particle noise keeps it above that)
+  steady_state: {tolerance: 0.025, every_steps: 10000, cells: 8, sample_every: 100}
 output: {directory: output/cavity_seed_strain_rate, every_time: 0.1}
 decomposition: {type: slab, axis: 0}
