@@ -134,6 +134,8 @@ class Simulation {
   long lastGoodStep_ = 0;
   Particles lastGood_;  ///< the owned particles before the step in progress (written if it blows up)
   void computeDerivatives();
+  /// The context the physics terms compute in (halo refresh and rank sums bound to this run).
+  PhysicsContext physicsContext();
   void updateSmoothingLengths();
   TimeStepVote collectLimit();
   double chooseDt();

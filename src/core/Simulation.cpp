@@ -177,10 +177,7 @@ void Simulation::computeDerivatives() {
   buildNeighbourList(fluid_, scene_.kernel, grid, neighbours_);
   pairsTotal_ += neighbours_.pairCount();
 
-  PhysicsContext ctx{fluid_, neighbours_, scene_, evolveEnergy_, gradientLength_,
-                     [this](std::vector<double>& values, int components) {
-                       exchange_.updateHaloField(fluid_, values, components);
-                     }};
+  PhysicsContext ctx = physicsContext();
   bool thermoSent = false;
   for (std::size_t i = 0; i < fluid_.nOwned; ++i) {
     fluid_.accel[i] = Vec3{};
@@ -194,6 +191,18 @@ void Simulation::computeDerivatives() {
     term->compute(ctx);
   }
   if (scene_.smoothing.mode == SmoothingLengthConfig::Mode::Variable) updateSmoothingLengths();
+}
+
+PhysicsContext Simulation::physicsContext() {
+  return PhysicsContext{fluid_, neighbours_, scene_, evolveEnergy_, gradientLength_,
+                        [this](std::vector<double>& values, int components) {
+                          exchange_.updateHaloField(fluid_, values, components);
+                        },
+                        [this](double local) {
+                          double global = 0.0;
+                          MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, comm_);
+                          return global;
+                        }};
 }
 
 void Simulation::updateSmoothingLengths() {
@@ -281,6 +290,13 @@ void Simulation::step() {
     }
     if (evolveDensity_) fluid_.rho[i] = fluid_.rhoHalf[i] + half * fluid_.drhodt[i];
   }
+  // Terms integrated implicitly (e.g. viscosity by backward Euler), split after the explicit step
+  // (first order in dt; Weiler et al. 2018), on this step's neighbours and positions.
+  for (auto& term : terms_)
+    if (term->integratesImplicitly()) {
+      PhysicsContext ctx = physicsContext();
+      term->implicitStep(ctx, dt_);
+    }
   time_ += dt_;
   if (std::fabs(time_ - scene_.time.end) <= 1e-12 * scene_.time.end) time_ = scene_.time.end;
   ++step_;

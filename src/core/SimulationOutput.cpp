@@ -241,6 +241,10 @@ RunSummary Simulation::run() {
                   scene_.time.steadyTolerance);
     std::printf("smallest stability limit over the run: %.4g %s (%s)\n", summary.smallestLimit,
                 scene_.units.time.c_str(), summary.smallestLimitName.c_str());
+    for (const auto& term : terms_) {
+      const std::string report = term->runReport();
+      if (!report.empty()) std::printf("%s\n", report.c_str());
+    }
     if (summary.hasErrors) {
       const auto& e = summary.errors;
       std::printf("L1 errors against the exact Riemann solution over %.4g < x < %.4g %s (%zu particles):\n"

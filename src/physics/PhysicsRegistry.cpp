@@ -81,8 +81,16 @@ const std::map<std::string, Factory>& factories() {
          const std::string f = p.choice("formulation", "morris", {"morris", "strain_rate"});
          const bool extrapolate =
              p.choice("boundary_velocity", "prescribed", {"prescribed", "extrapolated"}) == "extrapolated";
+         const bool implicit = p.get<bool>("implicit", false);
+         ImplicitViscositySettings settings;
+         settings.tolerance = p.inRange("tolerance", 1e-10, 1e-15, 1e-2);
+         settings.maxIterations = p.get<int>("max_iterations", 2000);
+         if (settings.maxIterations < 1) p.fail("max_iterations", "must be positive");
+         if (implicit && f != "morris") p.fail("implicit", "is implemented for the morris formulation only");
+         if (implicit && extrapolate) p.fail("implicit", "needs boundary_velocity: prescribed");
          return std::make_unique<LaminarViscosity>(
-             f == "morris" ? LaminarViscosity::Formulation::Morris : LaminarViscosity::Formulation::StrainRate, extrapolate);
+             f == "morris" ? LaminarViscosity::Formulation::Morris : LaminarViscosity::Formulation::StrainRate, extrapolate,
+             implicit, settings);
        }},
       {"xsph", [](const ParamNode& p, const SceneConfig&) { return std::make_unique<Xsph>(p.inRange("epsilon", 0.3, 0.0, 1.0), p.get<bool>("boundaries", false), p.nonNegative("shifting", 0.0)); }},
       {"boundary_force",

@@ -1,5 +1,5 @@
-// ViscousTerms: the pair loops of laminar viscosity (Morris and strain-rate forms), XSPH and the
-// Lennard-Jones boundary force (equations cited in ViscousTerms.hpp).
+// ViscousTerms: the pair loops of laminar viscosity (Morris and strain-rate forms), XSPH with optional
+// particle shifting and the Lennard-Jones boundary force (equations cited in ViscousTerms.hpp).
 #include "sph/physics/ViscousTerms.hpp"
 
 #include <algorithm>
@@ -48,6 +48,7 @@ void LaminarViscosity::viscousVelocities(PhysicsContext& ctx) {
 }
 
 void LaminarViscosity::compute(PhysicsContext& ctx) {
+  if (implicit_) return;  // integrated in implicitStep
   viscousVelocities(ctx);
   if (formulation_ == Formulation::Morris) computeMorris(ctx);
   else computeStrainRate(ctx);
@@ -119,7 +120,22 @@ void LaminarViscosity::computeStrainRate(PhysicsContext& ctx) {
   }
 }
 
+void LaminarViscosity::implicitStep(PhysicsContext& ctx, double dt) {
+  implicitMorrisViscosityStep(ctx, dt, settings_, stats_);
+}
+
+std::string LaminarViscosity::runReport() const {
+  if (!implicit_ || stats_.solves == 0) return "";
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "implicit viscosity: %ld solves, %.1f conjugate-gradient iterations per solve (max %d), worst relative residual %.2e",
+                stats_.solves, static_cast<double>(stats_.iterations) / static_cast<double>(stats_.solves),
+                stats_.maxIterations, stats_.worstResidual);
+  return line;
+}
+
 void LaminarViscosity::voteTimeStep(const PhysicsContext& ctx, TimeStepVote& vote) const {
+  if (implicit_) return;
   const Particles& p = ctx.fluid;
   double best = vote.dt;
   for (std::size_t i = 0; i < p.nOwned; ++i) {
@@ -139,11 +155,12 @@ void Xsph::compute(PhysicsContext& ctx) {
     if (!p.isBoundary[i]) {
       for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
         const std::uint32_t j = nl.index[k];
-        gradC += (p.mass[j] / p.rho[j] * nl.G[k]) * (p.pos[i] - p.pos[j]);
+        gradC += (p.mass[j] / p.rho[j] * nl.G[k]) * (p.pos[i] - p.pos[j]);  // grad C_i (Lind et al. 2012, eq. 22)
         if (p.isBoundary[j] && !includeBoundary_) continue;
         correction -= (p.mass[j] / p.rho[j] * nl.W[k]) * (p.velPred[i] - p.velPred[j]);
       }
     }
+    // XSPH plus the shifting velocity -A h |v| grad C (Skillen et al. 2013, eq. 13, divided by dt)
     p.xsphVel[i] = epsilon_ * correction - (shifting_ * p.h[i] * norm(p.velPred[i])) * gradC;
   }
 }

@@ -1,8 +1,7 @@
-// HydroTerms: the compressible-hydrodynamics terms: summation density, equation of state,
-// pressure gradient, Monaghan artificial viscosity and the energy equation.
+// HydroTerms: the compressible-hydrodynamics terms: summation density, continuity density (with
+// optional delta-SPH diffusion), equation of state (with optional wall-pressure extrapolation and
+// background pressure), pressure gradient, Monaghan artificial viscosity and the energy equation.
 #pragma once
-#include <vector>
-
 #include "sph/physics/PhysicsTerm.hpp"
 
 namespace sph {

@@ -26,6 +26,8 @@ struct PhysicsContext {
   /// Fill the halo entries of a per-particle array (`components` values each, owned entries first)
   /// from the owning ranks: for terms that need a derived field of their neighbours.
   std::function<void(std::vector<double>& values, int components)> refreshHalo;
+  /// Sum of a value over all ranks (collective; unset: one rank, the value itself).
+  std::function<double(double)> sumOverRanks;
 };
 
 /// A limit on the time step and the name of what sets it.
@@ -50,6 +52,12 @@ class PhysicsTerm {
   /// The stability limit this term puts on the step (Courant number 1; the integrator applies
   /// the scene's safety factor in adaptive mode). Collective reductions are done by the caller.
   virtual void voteTimeStep(const PhysicsContext&, TimeStepVote&) const {}
+  /// Whether the term also (or only) advances the velocities implicitly after the explicit
+  /// kick-drift-kick step, through implicitStep (collective).
+  virtual bool integratesImplicitly() const { return false; }
+  virtual void implicitStep(PhysicsContext&, double /*dt*/) {}
+  /// A line for the end-of-run summary (e.g. solver iteration counts); empty: none.
+  virtual std::string runReport() const { return ""; }
 };
 
 /// The body-force limit dt <= 0.25 sqrt(h_i / |a_i|) (Monaghan 1989, J. Comput. Phys. 82:1) over

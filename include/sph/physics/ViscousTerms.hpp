@@ -1,6 +1,8 @@
-// ViscousTerms: laminar viscosity (Morris et al. 1997, or Liu & Liu's strain-rate tensor), the XSPH
-// velocity correction, and the Lennard-Jones repulsion of boundary particles.
+// ViscousTerms: laminar viscosity (Morris et al. 1997, or Liu & Liu's strain-rate tensor) with wall
+// velocities prescribed or extrapolated (Adami et al. 2012), the XSPH velocity correction with optional
+// particle shifting, and the Lennard-Jones repulsion of boundary particles.
 #pragma once
+#include "sph/physics/ImplicitViscosity.hpp"
 #include "sph/physics/PhysicsTerm.hpp"
 
 namespace sph {
@@ -18,22 +20,33 @@ namespace sph {
 /// wall velocity v_w (Adami, Hu & Adams 2012, J. Comput. Phys. 231:7057, eqs. 22-23; the same no-slip
 /// idea as Morris et al. 1997, section 3.1, without the wall-distance geometry), so the shear rate at
 /// the wall is not halved by boundary layers moving rigidly with the wall.
+/// `implicit: true` (Morris form, prescribed wall velocity) integrates the term by backward Euler after
+/// each explicit step instead (ImplicitViscosity.hpp): no viscous step limit, for huge viscosities.
 class LaminarViscosity final : public PhysicsTerm {
  public:
   enum class Formulation { Morris, StrainRate };
-  explicit LaminarViscosity(Formulation f, bool extrapolateBoundary = false)
-      : formulation_(f), extrapolateBoundary_(extrapolateBoundary) {}
+  explicit LaminarViscosity(Formulation f, bool extrapolateBoundary = false, bool implicit = false,
+                            ImplicitViscositySettings settings = {})
+      : formulation_(f), extrapolateBoundary_(extrapolateBoundary), implicit_(implicit), settings_(settings) {}
   std::string name() const override { return "laminar_viscosity"; }
   Stage stage() const override { return Stage::Force; }
   std::string reads() const override { return "pos, velPred, mass, rho, h, material"; }
-  std::string writes() const override { return "accel"; }
+  std::string writes() const override { return implicit_ ? "vel (implicit step)" : "accel"; }
   void compute(PhysicsContext& ctx) override;
-  /// Viscous diffusion limit dt <= 0.125 h_i^2 / nu_i, nu = mu / rho (Morris et al. 1997, eq. 18).
+  /// Viscous diffusion limit dt <= 0.125 h_i^2 / nu_i, nu = mu / rho (Morris et al. 1997, eq. 18);
+  /// none when implicit (backward Euler is unconditionally stable).
   void voteTimeStep(const PhysicsContext& ctx, TimeStepVote& vote) const override;
+  bool integratesImplicitly() const override { return implicit_; }
+  void implicitStep(PhysicsContext& ctx, double dt) override;
+  std::string runReport() const override;
+  const ImplicitViscosityStats& implicitStats() const { return stats_; }
 
  private:
   Formulation formulation_;
   bool extrapolateBoundary_;
+  bool implicit_;
+  ImplicitViscositySettings settings_;
+  ImplicitViscosityStats stats_;
   std::vector<double> strain_;  ///< 6 components (xx, yy, zz, xy, xz, yz) per particle, owned and halo
   std::vector<Vec3> velocity_;  ///< velocity entering the viscous sums, per particle (owned and halo)
   std::vector<double> wallBuffer_;
@@ -45,6 +58,14 @@ class LaminarViscosity final : public PhysicsTerm {
 /// XSPH velocity correction (Monaghan 1989, J. Comput. Phys. 82:1; seed Eq. S.4): particles drift
 /// with v_i - epsilon sum_j (m_j / rho_j) v_ij W_ij instead of v_i, the sum over fluid neighbours
 /// (and over boundary particles too when `boundaries: true`).
+/// `shifting: A` (> 0) adds Fickian particle shifting to the drift (Lind, Xu, Stansby & Rogers 2012,
+/// J. Comput. Phys. 231:1499, eqs. 21-24, with the coefficient D = A h |v_i| dt of Skillen, Lind,
+/// Stansby & Rogers 2013, Comput. Methods Appl. Mech. Engrg. 265:163, eq. 13, written as a velocity):
+/// delta v_i = -A h_i |v_i| grad C_i,  grad C_i = sum_j (m_j / rho_j) grad_i W_ij over all neighbours,
+/// boundary particles included, which moves particles from crowded to sparse regions and keeps the
+/// distribution uniform on closed streamlines (values of A of 1 to 10 are usual). The velocity of a
+/// shifted particle is not re-interpolated to its new position. Both corrections live in this one term
+/// because the solver has a single drift-correction field (xsphVel) that a term overwrites each step.
 class Xsph final : public PhysicsTerm {
  public:
   Xsph(double epsilon, bool includeBoundary, double shifting = 0.0)
@@ -58,7 +79,7 @@ class Xsph final : public PhysicsTerm {
  private:
   double epsilon_;
   bool includeBoundary_;  ///< whether boundary particles enter the average (default: fluid only)
-  double shifting_;
+  double shifting_;       ///< shifting coefficient A (0: none)
 };
 
 /// Lennard-Jones boundary force between a fluid particle i and a boundary particle j (seed Eq. S.2;

@@ -1,0 +1,174 @@
+// The implicit (backward-Euler) Morris viscosity against independent truths (1 and 2 ranks): a
+// decaying shear wave, whose decay rate the explicit solver measures independently; stability far
+// beyond the explicit limit; the Poiseuille steady state of the explicit solver; 1-rank equality.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "sph/Simulation.hpp"
+
+using namespace sph;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+const RunOptions kQuiet{"", false, true};
+
+/// A periodic unit box of n x n particles (dx = 1/n m, h = 2 dx) carrying u_x = U sin(2 pi y):
+/// one row lattice per y so each row gets its velocity. rho = 1 kg/m^2, c = 0.5 m/s.
+std::string shearWave(double mu, double dt, double end, bool implicit, int n = 20) {
+  const double dx = 1.0 / n, amplitude = 1e-3;
+  std::ostringstream s;
+  s.precision(17);
+  s << "scene: shear_wave\ndimension: 2\nunits: {length: m, mass: kg, time: s}\n"
+    << "domain: {min: [0.0, 0.0], max: [1.0, 1.0], periodic: [true, true]}\n"
+    << "materials:\n  - {name: fluid, rest_density: 1.0, viscosity: " << mu
+    << ", eos: {type: tait, sound_speed: 0.5, gamma: 1.0}}\n"
+    << "initial_conditions:\n  builder: lattices\n  lattices:\n";
+  for (int row = 0; row < n; ++row) {
+    const double y0 = row * dx, yc = y0 + 0.5 * dx;
+    s << "    - {material: fluid, min: [0.0, " << y0 << "], max: [1.0, " << y0 + dx << "], spacing: " << dx
+      << ", density: 1.0, velocity: [" << amplitude * std::sin(2.0 * kPi * yc) << ", 0.0]}\n";
+  }
+  s << "kernel: wendland_c2\nsmoothing_length: {mode: constant, value: " << 2 * dx << "}\n"
+    << "physics:\n  summation_density: {}\n  equation_of_state: {}\n  pressure_gradient: {}\n"
+    << "  laminar_viscosity: {formulation: morris" << (implicit ? ", implicit: true, tolerance: 1.0e-13" : "") << "}\n"
+    << "time: {mode: fixed, dt: " << dt << ", end: " << end << ", progress_every: 100000}\n";
+  return s.str();
+}
+
+/// Amplitude of the sin(2 pi y) mode of u_x: sum m u sin / sum m sin^2 over the fluid (all ranks).
+double amplitude(const Simulation& sim) {
+  const Particles& p = sim.fluid();
+  double local[2] = {0.0, 0.0}, global[2] = {0.0, 0.0};
+  for (std::size_t i = 0; i < p.nOwned; ++i) {
+    const double s = std::sin(2.0 * kPi * p.pos[i].y);
+    local[0] += p.mass[i] * p.vel[i].x * s;
+    local[1] += p.mass[i] * s * s;
+  }
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return global[0] / global[1];
+}
+
+double runAmplitude(const std::string& text) {
+  ParamTree t = ParamTree::fromString(text, "shear_wave.yaml");
+  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
+  sim.run();
+  return amplitude(sim);
+}
+
+double initialAmplitude(int n) {
+  ParamTree t = ParamTree::fromString(shearWave(0.1, 1e-5, 0.01, false, n), "shear_wave.yaml");
+  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
+  return amplitude(sim);
+}
+
+constexpr double kMu = 0.1, kK2 = 4.0 * kPi * kPi, kEnd = 0.25;  // nu k^2 = 3.95 / s
+
+/// The discrete operator's viscosity nu_h / nu, measured by the explicit solver at a tenth of its
+/// step limit: A = A0 exp(-nu_h k^2 t).
+double explicitViscosityRatio(int n) {
+  const double h = 2.0 / n, limit = 0.125 * h * h / kMu;
+  const double a = runAmplitude(shearWave(kMu, 0.1 * limit, kEnd, false, n));
+  return -std::log(a / initialAmplitude(n)) / (kK2 * kEnd) / kMu;
+}
+
+TEST(ImplicitViscosity, ShearWaveDecaysAtTheRateTheExplicitSolverMeasures) {
+  const int n = 20;
+  const double explicitLimit = 0.125 * 0.1 * 0.1 / kMu;  // 0.125 h^2 / nu = 0.0125 s
+  const double ratioExplicit = explicitViscosityRatio(n);
+  // implicit at 4 times the explicit limit: A = A0 (1 + nu_h k^2 dt)^-steps, 5 steps
+  const double dt = 4.0 * explicitLimit, steps = kEnd / dt;
+  const double a = runAmplitude(shearWave(kMu, dt, kEnd, true, n));
+  const double ratioImplicit = (std::pow(initialAmplitude(n) / a, 1.0 / steps) - 1.0) / (kK2 * dt) / kMu;
+  // the same discrete operator: the two agree to the explicit scheme's O(nu k^2 dt) ~ 0.5 % error
+  EXPECT_NEAR(ratioImplicit / ratioExplicit, 1.0, 0.01) << "implicit " << ratioImplicit << ", explicit " << ratioExplicit;
+  // The operator's own error (not the integrator's): measured nu_h / nu = 0.956 at 20 particles per
+  // wavelength and 0.976 at 40 (the kernel smoothing, O(k h)^2, on top of the ~1.7 % lattice error of
+  // the Morris sum at h = 2 dx that does not shrink with h / dx fixed, cf. the quadratic-shear test).
+  const double ratioFine = explicitViscosityRatio(2 * n);
+  EXPECT_LT(1.0 - ratioFine, 0.7 * (1.0 - ratioExplicit)) << "nu_h / nu = " << ratioExplicit << " (n = 20), "
+                                                          << ratioFine << " (n = 40)";
+  EXPECT_NEAR(ratioExplicit, 1.0, 0.05);
+  EXPECT_NEAR(ratioFine, 1.0, 0.03);
+}
+
+TEST(ImplicitViscosity, StableFarBeyondTheExplicitLimit) {
+  // mu = 100: explicit limit 1.25e-5 s; each step 4000 times larger damps the wave by
+  // 1 / (1 + nu_h k^2 dt) ~ 1/190 (nu_h / nu of this lattice from the explicit solver at mu = 0.1:
+  // the operator is linear in mu)
+  const double mu = 100.0, dt = 0.05;
+  ParamTree t = ParamTree::fromString(shearWave(mu, dt, 0.1, true), "shear_wave.yaml");
+  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
+  const double a0 = amplitude(sim);
+  sim.run();
+  const double a = amplitude(sim);
+  EXPECT_GT(a, 0.0);  // monotone decay, no overshoot through zero
+  const double damping = 1.0 + explicitViscosityRatio(20) * mu * kK2 * dt;
+  EXPECT_NEAR(a / (a0 / (damping * damping)), 1.0, 0.01);
+}
+
+ParamTree poiseuille(bool implicit) {
+  ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/tests/scenes/poiseuille_2d.yaml");
+  t.applyOverride("physics.laminar_viscosity.boundary_velocity=prescribed");
+  t.applyOverride("physics.equation_of_state.boundary_pressure=eos");
+  t.applyOverride("time.steady_state.tolerance=1e-4");
+  t.applyOverride("time.end=6.0");
+  if (implicit) {
+    t.applyOverride("physics.laminar_viscosity.implicit=true");
+    t.applyOverride("physics.laminar_viscosity.tolerance=1e-13");
+    t.applyOverride("time.dt=1.0e-2");  // 8 times the explicit limit 1.25e-3 s
+    t.applyOverride("time.steady_state.every_steps=5");  // the same 0.05 s window
+    t.applyOverride("time.steady_state.sample_every=1");
+  }
+  return t;
+}
+
+TEST(ImplicitViscosity, ReachesTheExplicitSolversPoiseuilleSteadyState) {
+  // At steady state both integrators satisfy the same discrete balance nu L(u) + g = 0.
+  ParamTree te = poiseuille(false), ti = poiseuille(true);
+  Simulation explicitRun(MPI_COMM_WORLD, te, kQuiet), implicitRun(MPI_COMM_WORLD, ti, kQuiet);
+  const RunSummary se = explicitRun.run(), si = implicitRun.run();
+  ASSERT_TRUE(se.steadyReached);
+  ASSERT_TRUE(si.steadyReached);
+  EXPECT_LT(si.steps * 2, se.steps);  // far fewer steps
+  const GatheredParticles a = explicitRun.gather(), b = implicitRun.gather();
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) return;
+  ASSERT_EQ(a.id, b.id);
+  double umax = 0.0, worst = 0.0;
+  for (std::size_t i = 0; i < a.id.size(); ++i) umax = std::max(umax, std::fabs(a.vel[i].x));
+  for (std::size_t i = 0; i < a.id.size(); ++i) worst = std::max(worst, std::fabs(a.vel[i].x - b.vel[i].x) / umax);
+  // both stop within a window change of 1e-4 of the same steady state
+  EXPECT_LT(worst, 2e-3) << "largest difference " << worst << " of u_max";
+}
+
+TEST(ImplicitViscosity, OneRankAndAllRanksAgree) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size < 2) GTEST_SKIP() << "needs 2 or more ranks";
+  ParamTree t = poiseuille(true);
+  t.applyOverride("time.end=0.2");
+  Simulation parallel(MPI_COMM_WORLD, t, kQuiet);
+  parallel.run();
+  const GatheredParticles par = parallel.gather();
+  if (rank != 0) return;
+  ParamTree ts = poiseuille(true);
+  ts.applyOverride("time.end=0.2");
+  Simulation serial(MPI_COMM_SELF, ts, kQuiet);
+  serial.run();
+  const GatheredParticles ser = serial.gather();
+  ASSERT_EQ(par.id, ser.id);
+  double worst = 0.0, umax = 1e-30;
+  for (std::size_t i = 0; i < ser.id.size(); ++i) umax = std::max(umax, std::fabs(ser.vel[i].x));
+  for (std::size_t i = 0; i < ser.id.size(); ++i)
+    for (int d = 0; d < 3; ++d) worst = std::max(worst, std::fabs(par.vel[i][d] - ser.vel[i][d]) / umax);
+  // CG sums its dot products over ranks in another order: agreement to the solver tolerance
+  EXPECT_LT(worst, 1e-10);
+}
+
+}  // namespace
