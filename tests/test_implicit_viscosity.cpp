@@ -79,10 +79,12 @@ TEST(ImplicitViscosity, ShearWaveDecaysAtTheRateTheExplicitSolverMeasures) {
   const int n = 20;
   const double explicitLimit = 0.125 * 0.1 * 0.1 / kMu;  // 0.125 h^2 / nu = 0.0125 s
   const double ratioExplicit = explicitViscosityRatio(n);
-  // implicit at 4 times the explicit limit: A = A0 (1 + nu_h k^2 dt)^-steps, 5 steps
+  // implicit at 4 times the explicit limit, two backward-Euler half steps per step:
+  // A = A0 (1 + nu_h k^2 dt / 2)^(-2 steps), 5 steps
   const double dt = 4.0 * explicitLimit, steps = kEnd / dt;
   const double a = runAmplitude(shearWave(kMu, dt, kEnd, true, n));
-  const double ratioImplicit = (std::pow(initialAmplitude(n) / a, 1.0 / steps) - 1.0) / (kK2 * dt) / kMu;
+  const double perHalfStep = std::pow(initialAmplitude(n) / a, 1.0 / (2.0 * steps));
+  const double ratioImplicit = (perHalfStep - 1.0) / (kK2 * 0.5 * dt) / kMu;
   // the same discrete operator: the two agree to the explicit scheme's O(nu k^2 dt) ~ 0.5 % error
   EXPECT_NEAR(ratioImplicit / ratioExplicit, 1.0, 0.01) << "implicit " << ratioImplicit << ", explicit " << ratioExplicit;
   // The operator's own error (not the integrator's): measured nu_h / nu = 0.956 at 20 particles per
@@ -97,8 +99,8 @@ TEST(ImplicitViscosity, ShearWaveDecaysAtTheRateTheExplicitSolverMeasures) {
 
 TEST(ImplicitViscosity, StableFarBeyondTheExplicitLimit) {
   // mu = 100: explicit limit 1.25e-5 s; each step 4000 times larger damps the wave by
-  // 1 / (1 + nu_h k^2 dt) ~ 1/190 (nu_h / nu of this lattice from the explicit solver at mu = 0.1:
-  // the operator is linear in mu)
+  // 1 / (1 + nu_h k^2 dt / 2)^2 (two half steps; nu_h / nu of this lattice from the explicit solver
+  // at mu = 0.1: the operator is linear in mu)
   const double mu = 100.0, dt = 0.05;
   ParamTree t = ParamTree::fromString(shearWave(mu, dt, 0.1, true), "shear_wave.yaml");
   Simulation sim(MPI_COMM_WORLD, t, kQuiet);
@@ -106,8 +108,8 @@ TEST(ImplicitViscosity, StableFarBeyondTheExplicitLimit) {
   sim.run();
   const double a = amplitude(sim);
   EXPECT_GT(a, 0.0);  // monotone decay, no overshoot through zero
-  const double damping = 1.0 + explicitViscosityRatio(20) * mu * kK2 * dt;
-  EXPECT_NEAR(a / (a0 / (damping * damping)), 1.0, 0.01);
+  const double halfStep = 1.0 + explicitViscosityRatio(20) * mu * kK2 * 0.5 * dt;
+  EXPECT_NEAR(a / (a0 / std::pow(halfStep, 4.0)), 1.0, 0.01);  // 2 steps of 2 half steps
 }
 
 ParamTree poiseuille(bool implicit) {

@@ -136,6 +136,9 @@ class Simulation {
   void computeDerivatives();
   /// The context the physics terms compute in (halo refresh and rank sums bound to this run).
   PhysicsContext physicsContext();
+  /// Half a step of every term integrated implicitly (after each half kick; collective).
+  void implicitHalfStep(double halfStep);
+  bool hasImplicitTerms_ = false;
   void updateSmoothingLengths();
   TimeStepVote collectLimit();
   double chooseDt();

@@ -30,6 +30,7 @@ Simulation::Simulation(MPI_Comm comm, ParamTree& params, RunOptions options)
     }
     if (name == "energy_equation") evolveEnergy_ = true;
     if (name == "continuity_density") evolveDensity_ = true;
+    if (terms_.back()->integratesImplicitly()) hasImplicitTerms_ = true;
   }
   if (evolveDensity_ && physics.has("summation_density"))
     physics.fail("continuity_density", "choose one of summation_density and continuity_density");
@@ -205,6 +206,15 @@ PhysicsContext Simulation::physicsContext() {
                         }};
 }
 
+void Simulation::implicitHalfStep(double halfStep) {
+  if (!hasImplicitTerms_) return;
+  for (auto& term : terms_)
+    if (term->integratesImplicitly()) {
+      PhysicsContext ctx = physicsContext();
+      term->implicitStep(ctx, halfStep);
+    }
+}
+
 void Simulation::updateSmoothingLengths() {
   // h_i = eta (m_i / rho_i)^(1/d) from this step's density, used from the next step on
   // (Monaghan 2005, Rep. Prog. Phys. 68:1703, eq. 2.19; lagged by one step, not iterated).
@@ -261,12 +271,18 @@ void Simulation::step() {
   const std::size_t n = fluid_.nOwned;
 
   // Kick-drift-kick leap-frog (velocity Verlet; e.g. Springel 2005, MNRAS 364:1105, eq. 21-23).
+  // Terms integrated implicitly (viscosity by backward Euler) take a half step after each half kick
+  // (symmetric splitting), so the drift and the predicted velocity see the damped velocity: at a
+  // steady state the two half steps then return it unchanged.
+  for (std::size_t i = 0; i < n; ++i)
+    if (!fluid_.isBoundary[i]) fluid_.vel[i] += half * fluid_.accel[i];  // boundary particles keep the wall's
+  implicitHalfStep(half);
   for (std::size_t i = 0; i < n; ++i) {
     if (fluid_.isBoundary[i]) continue;  // boundary particles are never moved; their velocity is the wall's
-    const Vec3 vHalf = fluid_.vel[i] + half * fluid_.accel[i];
+    const Vec3 vHalf = fluid_.vel[i];
     fluid_.pos[i] += dt_ * (vHalf + fluid_.xsphVel[i]);
-    fluid_.vel[i] = vHalf;
-    fluid_.velPred[i] = vHalf + half * fluid_.accel[i];  // velocity predicted to t + dt for the forces
+    // velocity predicted to t + dt for the forces (implicit terms: the damped half-step velocity)
+    fluid_.velPred[i] = hasImplicitTerms_ ? vHalf : vHalf + half * fluid_.accel[i];
     if (evolveEnergy_) {
       const double uHalf = fluid_.u[i] + half * fluid_.dudt[i];
       fluid_.u[i] = uHalf;
@@ -290,13 +306,7 @@ void Simulation::step() {
     }
     if (evolveDensity_) fluid_.rho[i] = fluid_.rhoHalf[i] + half * fluid_.drhodt[i];
   }
-  // Terms integrated implicitly (e.g. viscosity by backward Euler), split after the explicit step
-  // (first order in dt; Weiler et al. 2018), on this step's neighbours and positions.
-  for (auto& term : terms_)
-    if (term->integratesImplicitly()) {
-      PhysicsContext ctx = physicsContext();
-      term->implicitStep(ctx, dt_);
-    }
+  implicitHalfStep(half);
   time_ += dt_;
   if (std::fabs(time_ - scene_.time.end) <= 1e-12 * scene_.time.end) time_ = scene_.time.end;
   ++step_;

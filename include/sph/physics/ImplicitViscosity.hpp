@@ -21,7 +21,8 @@ struct ImplicitViscosityStats {
   double worstResidual = 0.0; ///< largest final relative residual of a solve
 };
 
-/// Advance the owned fluid velocities over dt under the Morris viscous acceleration (Morris, Fox &
+/// Advance the owned fluid velocities over dt (the integrator calls it for half a step after each
+/// half kick) under the Morris viscous acceleration (Morris, Fox &
 /// Zhu 1997, J. Comput. Phys. 136:214, eq. 8) with the backward-Euler step
 ///     m_i v_i' + dt sum_j w_ij (v_i' - v_j') = m_i v_i,
 ///     w_ij = -m_i m_j (mu_i + mu_j) / (rho_i rho_j) (x_ij . grad_i W_ij) / (r_ij^2 + 0.01 h_ij^2) >= 0,
