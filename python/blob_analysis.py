@@ -16,7 +16,7 @@ import sys
 
 import numpy as np
 
-RHO, C = 1000.0, 5.0       # kg/m^2 (2D), m/s: fluid rest density and sound speed of the scene
+RHO, C = 1000.0, 5.0       # kg/m^2 (2D), m/s: fluid rest density and the scene's sound speed (runs may override c)
 RE_LOW = 0.1
 K_RELAX = 10.0         # pressure relaxed: t_end >= K_RELAX mu/(rho c^2) (the mu = 1 run settles to 1 % by ~9)
 NOISE_RATIO = 2.5      # v_max > this x the blob centroid speed: v_max is not the blob's (velocity noise)
@@ -34,11 +34,13 @@ def load(out):
                 print(f"skipping mu = {r['mu_Pa_s']} Pa s: status {r['status']!r}")
                 continue
             mu = float(r["mu_Pa_s"])
+            c = float(r.get("sound_speed_m_s") or C)  # older sweep.csv files have no such column
             rows.append(dict(mu=mu, v=v, sd=float(r["v_std_m_s"]), Re=float(r["Re"]), t_end=float(r["t_end_s"]),
                              vc=float(r["v_centroid_m_s"]),
                              rise=float(r["rise_last20_pct"]),
                              noisy=float(r["v_centroid_m_s"]) > 0 and v > NOISE_RATIO * float(r["v_centroid_m_s"]),
-                             relaxed=float(r["t_end_s"]) >= K_RELAX * mu / (RHO * C * C)))
+                             c=c, implicit=r.get("viscosity_step", "explicit") == "implicit",
+                             relaxed=float(r["t_end_s"]) >= K_RELAX * mu / (RHO * c * c)))
     rows.sort(key=lambda r: r["mu"])
     return rows
 

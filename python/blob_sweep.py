@@ -5,7 +5,9 @@ usage: python3 python/blob_sweep.py [--viscosities 1e-3 1e-2 1e-1 1 10 5e3] [--r
        python3 python/blob_sweep.py --plan MU                  (prints: label t_end every_time; for the Slurm script)
 
 Each run goes to OUT/mu_<label>/ (label = f"{mu:g}"), all three materials get viscosity mu, and
-t_end = min(0.05 s, 20 max(R^2 rho/mu, mu/(rho c^2))), capped at 6e4 steps (see t_end_for). Per run, from
+t_end = min(0.05 s, 20 max(R^2 rho/mu, mu/(rho c^2))), capped at 6e4 steps (see t_end_for); from 10 Pa s on
+the runs use implicit viscosity and t_end = 25 mu/(rho c^2), c = 5 m/s or, where that needs over 6e4 steps,
+500 m/s (see IMPLICIT_FROM). Per run, from
 timeseries.csv and the snapshots: the max fluid speed v_max(t); the sinking phase = from the time after
 which v_max stays within 10 % of its plateau (the mean of v_max over the last 10 % of the analysed window;
 if that leaves under 20 % of the window: from the first time v_max reaches 90 % of it, "settled: NO") to
@@ -38,11 +40,16 @@ DEFAULT_MUS = [1e-3, 1e-2, 1e-1, 1.0, 10.0, 5e3]
 T_MAX = 0.05          # s, cap on the end time (the inertial time R/sqrt(g' R) ~ 6e-3 s governs at low mu)
 K_VISCOUS = 20.0      # t_end = K R^2 rho / mu (the viscous time R^2 rho / mu)
 K_PRESSURE = 20.0     # ... and >= K_P mu/(rho c^2): the slow (overdamped) pressure mode relaxes at rate rho c^2/mu
-C = 5.0               # m/s, sound speed of all three materials
+C = 5.0               # m/s, sound speed of all three materials (explicit runs: the seed's)
+IMPLICIT_FROM = 10.0  # Pa s: from this viscosity on, implicit viscosity (the explicit step 0.125 h^2 rho/mu is
+                      # 1.1e-8 s at 10 Pa s and cannot cover the pressure relaxation time mu/(rho c^2))
+C_IMPLICIT = 500.0    # m/s: sound speed of an implicit run whose relaxation at the seed's C would need more than
+                      # MAX_STEPS acoustic steps (5e3 Pa s: tau = 0.2 s at 5 m/s, 2e-5 s at 500 m/s)
+K_IMPLICIT = 25.0     # implicit runs: t_end = K tau (the slowest pressure mode relaxes with an e-folding ~2.5 tau)
 MAX_STEPS = 6.0e4     # cost cap: viscous-limited steps; 6-9 ms/step on the 2 shared cores -> under ~10 min
 SCENE = "cases/blob_sinking.yaml"
 SPH = "build/sph"
-COLUMNS = ["mu_Pa_s", "status", "t_end_s", "steps", "wall_s", "v_max_overall_m_s", "v_mean_m_s", "v_std_m_s",
+COLUMNS = ["mu_Pa_s", "status", "viscosity_step", "sound_speed_m_s", "t_end_s", "steps", "wall_s", "v_max_overall_m_s", "v_mean_m_s", "v_std_m_s",
            "v_plateau_m_s", "settled", "rise_last20_pct", "t90_s", "t_phase_end_s", "phase_end", "v_centroid_m_s",
            "centroid_drop_m", "Re", "limit", "limit_frac", "dt_typical_s", "mass_first_kg", "mass_last_kg",
            "mass_exact", "outside_per_snapshot", "snapshots"]
@@ -57,11 +64,30 @@ def yaml_num(x):
     return f"{x:.6e}"
 
 
+def is_implicit(mu):
+    return mu >= IMPLICIT_FROM
+
+
+def implicit_steps(mu, c):
+    """Acoustic steps (courant x 0.95 h / c, Wendland C2) to cover K_IMPLICIT relaxation times at c."""
+    return K_IMPLICIT * mu / (RHO_FLUID * c * c) / (COURANT * 0.948 * H / c)
+
+
+def sound_speed(mu):
+    if not is_implicit(mu) or implicit_steps(mu, C) <= MAX_STEPS:
+        return C
+    return C_IMPLICIT
+
+
 def t_end_for(mu):
-    """End time: t = min(T_MAX, max(K R^2 rho/mu, K_P mu/(rho c^2))). If t needs more than MAX_STEPS
-    viscous-limited steps: t = MAX_STEPS steps where that still covers half a relaxation time (the run
-    shows the decay towards the incompressible speed), else the viscous time alone (relaxation is out of
-    reach; the run shows the compressible plateau)."""
+    """End time. Explicit runs: t = min(T_MAX, max(K R^2 rho/mu, K_P mu/(rho c^2))); if t needs more than
+    MAX_STEPS viscous-limited steps: t = MAX_STEPS steps where that still covers half a relaxation time
+    (the run shows the decay towards the incompressible speed), else the viscous time alone (relaxation is
+    out of reach; the run shows the compressible plateau). Implicit runs (mu >= IMPLICIT_FROM): K_IMPLICIT
+    relaxation times mu/(rho c^2) at c = C_IMPLICIT (the step is then the acoustic CFL step)."""
+    if is_implicit(mu):
+        c = sound_speed(mu)
+        return K_IMPLICIT * mu / (RHO_FLUID * c * c)
     t_visc = K_VISCOUS * R * R * RHO_FLUID / mu
     tau = mu / (RHO_FLUID * C * C)
     t = min(T_MAX, max(t_visc, K_PRESSURE * tau))
@@ -69,6 +95,16 @@ def t_end_for(mu):
     if t <= t_budget:
         return t
     return t_budget if t_budget >= 0.5 * tau else min(t_visc, t_budget)
+
+
+def extra_settings(mu):
+    """Scene overrides beyond viscosity, end time and cadence: implicit viscosity and its sound speed."""
+    if not is_implicit(mu):
+        return []
+    extra = ["physics.laminar_viscosity.implicit=true"]
+    if sound_speed(mu) != C:
+        extra += [f"materials.{i}.eos.sound_speed={yaml_num(sound_speed(mu))}" for i in range(3)]
+    return extra
 
 
 def sph_command(mu, t_end, outdir, launcher, scene=SCENE, sph=SPH, extra=()):
@@ -120,6 +156,11 @@ def analyse_run(rundir, mu):
     row["t_end_s"] = t[-1]
     row["wall_s"] = float(err.get("wall_time_s", "nan"))
     row["v_max_overall_m_s"] = float(np.max(v))
+    # how the run was made, from the command line at the top of its run.log
+    command = open(os.path.join(rundir, "run.log")).readline() if os.path.exists(os.path.join(rundir, "run.log")) else ""
+    row["viscosity_step"] = "implicit" if "laminar_viscosity.implicit=true" in command else "explicit"
+    speeds = [float(a.split("=", 1)[1]) for a in command.split() if a.startswith("materials.0.eos.sound_speed=")]
+    row["sound_speed_m_s"] = speeds[-1] if speeds else C
     st, yc, outside, masses = snapshot_checks(rundir)
     # end of the sinking phase: the blob centroid 2 R above the floor, or the end of the run
     t_stop, row["phase_end"] = t[-1], "end of run"
@@ -196,7 +237,8 @@ def write_tables(out, rows):
         w.writerow(COLUMNS)
         for r in rows:
             w.writerow([fmt(r.get(c), ".10g") for c in COLUMNS])
-    head = [("mu [Pa s]", "mu_Pa_s", ".3g"), ("status", "status", ""), ("t_end [s]", "t_end_s", ".3g"),
+    head = [("mu [Pa s]", "mu_Pa_s", ".3g"), ("status", "status", ""), ("viscosity", "viscosity_step", ""),
+            ("c [m/s]", "sound_speed_m_s", ".3g"), ("t_end [s]", "t_end_s", ".3g"),
             ("steps", "steps", ""), ("wall [s]", "wall_s", ".1f"), ("v mean [m/s]", "v_mean_m_s", ".4g"),
             ("v std [m/s]", "v_std_m_s", ".2g"), ("settled", "settled", ""),
             ("rise last 20% [%]", "rise_last20_pct", ".2f"),
@@ -235,7 +277,7 @@ def run_one(mu, out, ranks, mpirun):
     os.makedirs(rundir, exist_ok=True)
     t_end = t_end_for(mu)
     launcher = mpirun.split() + ["-np", str(ranks)]
-    cmd = sph_command(mu, t_end, rundir, launcher)
+    cmd = sph_command(mu, t_end, rundir, launcher, extra=extra_settings(mu))
     print(f"[{time.strftime('%H:%M:%S')}] mu = {mu:g} Pa s: t_end = {t_end:.4g} s -> {rundir}", flush=True)
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     start = time.time()
@@ -257,11 +299,12 @@ def main():
     ap.add_argument("--out", default="output/blob_sweep")
     ap.add_argument("--mpirun", default="mpirun --oversubscribe", help="launcher before -np N")
     ap.add_argument("--collect-only", action="store_true", help="only build sweep.csv/sweep.md from OUT")
-    ap.add_argument("--plan", type=float, metavar="MU", help="print 'label t_end every_time' for MU and exit")
+    ap.add_argument("--plan", type=float, metavar="MU",
+                    help="print 'label t_end every_time [key=value ...]' (the extra overrides) for MU and exit")
     args = ap.parse_args()
     if args.plan is not None:
         t = t_end_for(args.plan)
-        print(label(args.plan), yaml_num(t), yaml_num(t / 5.0))
+        print(label(args.plan), yaml_num(t), yaml_num(t / 5.0), *extra_settings(args.plan))
         return
     os.makedirs(args.out, exist_ok=True)
     if not args.collect_only:

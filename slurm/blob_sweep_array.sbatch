@@ -4,7 +4,8 @@
 #   then, when all tasks are done:  python3 python/blob_sweep.py --collect-only --out OUT
 # Task i runs viscosity MUS[i] (all three materials) with the end time and snapshot cadence that
 # python/blob_sweep.py --plan MU prints, so the layout and the runs match the local sweep exactly.
-# Cost on 2 ranks: 13k-60k steps per task, 1-5 min on 2 shared cores (mu = 10: 6e4 steps, the cap).
+# Cost on 2 ranks: 13k-60k steps per task, 1-6 min on 2 shared cores (mu = 10: 6e4 steps, the cap;
+# mu = 5e3: implicit viscosity, 5.9e4 steps).
 #SBATCH --job-name=blob-sweep
 #SBATCH --array=0-5
 #SBATCH --nodes=1
@@ -20,7 +21,9 @@ out=${1:-$root/output/blob_sweep}
 task=${SLURM_ARRAY_TASK_ID:?run this script with sbatch (an array task)}
 if [ "$task" -ge "${#MUS[@]}" ]; then echo "array index $task beyond the ${#MUS[@]} viscosities"; exit 2; fi
 mu=${MUS[$task]}
-read -r label t_end every < <(python3 "$root/python/blob_sweep.py" --plan "$mu") || exit 2
+read -r label t_end every extra < <(python3 "$root/python/blob_sweep.py" --plan "$mu") || exit 2
+extra_sets=()   # e.g. implicit viscosity and its sound speed for the high viscosities
+for kv in $extra; do extra_sets+=(--set "$kv"); done
 mu_yaml=$(python3 -c "import sys; print(f'{float(sys.argv[1]):.6e}')" "$mu")
 rundir="$out/mu_$label"
 mkdir -p "$rundir"
@@ -29,7 +32,7 @@ start=$(date +%s)
 srun --mpi=pmix "$root/build/sph" "$root/cases/blob_sinking.yaml" --output "$rundir" --quiet \
   --set materials.0.viscosity="$mu_yaml" --set materials.1.viscosity="$mu_yaml" \
   --set materials.2.viscosity="$mu_yaml" --set time.end="$t_end" --set output.every_time="$every" \
-  > "$rundir/run.log" 2>&1
+  "${extra_sets[@]}" > "$rundir/run.log" 2>&1
 rc=$?
 echo "rc=$rc" > "$rundir/status.txt"   # read by --collect-only; a failed task is recorded, not fatal
 echo "$(date): rc = $rc after $(( $(date +%s) - start )) s"; tail -n 2 "$rundir/run.log"
