@@ -36,19 +36,26 @@ void pairWeights(const PhysicsContext& ctx, double dt, std::vector<double>& weig
 }  // namespace
 
 void implicitMorrisViscosityStep(PhysicsContext& ctx, double dt, const ImplicitViscositySettings& settings,
-                                 ImplicitViscosityStats& stats) {
+                                 ImplicitViscosityWorkspace& work, ImplicitViscosityStats& stats) {
   Particles& p = ctx.fluid;
   const NeighbourList& nl = ctx.neighbours;
   const std::size_t owned = p.nOwned, all = p.size();
   auto sum = [&ctx](double local) { return ctx.sumOverRanks ? ctx.sumOverRanks(local) : local; };
 
-  std::vector<double> weight, diagonal;
+  std::vector<double>& weight = work.weight;
+  std::vector<double>& diagonal = work.diagonal;
   pairWeights(ctx, dt, weight, diagonal);
 
   // Unknowns: the 3 velocity components of every owned fluid particle. `x` holds them for owned and
   // halo particles (boundary entries: the prescribed velocity), first guess v* (after the kick).
-  std::vector<double> x(3 * all, 0.0), rhs(3 * owned, 0.0), residual(3 * owned, 0.0), z(3 * owned, 0.0),
-      direction(3 * all, 0.0), product(3 * owned, 0.0);
+  std::vector<double>&x = work.x, &rhs = work.rhs, &residual = work.residual, &z = work.z,
+                     &direction = work.direction, &product = work.product;
+  x.assign(3 * all, 0.0);  // assign keeps the capacity: no allocation once the sizes have settled
+  rhs.assign(3 * owned, 0.0);
+  residual.assign(3 * owned, 0.0);
+  z.assign(3 * owned, 0.0);
+  direction.assign(3 * all, 0.0);
+  product.assign(3 * owned, 0.0);
   auto isUnknown = [&p](std::size_t j) { return !p.isBoundary[j]; };
   for (std::size_t i = 0; i < owned; ++i)
     for (int a = 0; a < 3; ++a) x[3 * i + static_cast<std::size_t>(a)] = p.vel[i][a];

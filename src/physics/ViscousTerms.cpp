@@ -121,7 +121,7 @@ void LaminarViscosity::computeStrainRate(PhysicsContext& ctx) {
 }
 
 void LaminarViscosity::implicitStep(PhysicsContext& ctx, double dt) {
-  implicitMorrisViscosityStep(ctx, dt, settings_, stats_);
+  implicitMorrisViscosityStep(ctx, dt, settings_, work_, stats_);
 }
 
 std::string LaminarViscosity::runReport() const {

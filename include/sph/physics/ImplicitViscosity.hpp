@@ -14,6 +14,11 @@ struct ImplicitViscositySettings {
   int maxIterations = 2000;   ///< the run stops with an error if CG has not converged by then
 };
 
+/// Buffers of the solve, kept between steps so the time loop does not allocate.
+struct ImplicitViscosityWorkspace {
+  std::vector<double> weight, diagonal, x, rhs, residual, z, direction, product;
+};
+
 struct ImplicitViscosityStats {
   long solves = 0;
   long iterations = 0;        ///< summed over solves
@@ -34,6 +39,6 @@ struct ImplicitViscosityStats {
 /// halo's search direction through ctx.refreshHalo and sums dot products through ctx.sumOverRanks.
 /// Throws CollectiveError if CG has not converged in settings.maxIterations.
 void implicitMorrisViscosityStep(PhysicsContext& ctx, double dt, const ImplicitViscositySettings& settings,
-                                 ImplicitViscosityStats& stats);
+                                 ImplicitViscosityWorkspace& work, ImplicitViscosityStats& stats);
 
 }  // namespace sph

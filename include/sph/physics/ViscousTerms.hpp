@@ -47,6 +47,7 @@ class LaminarViscosity final : public PhysicsTerm {
   bool implicit_;
   ImplicitViscositySettings settings_;
   ImplicitViscosityStats stats_;
+  ImplicitViscosityWorkspace work_;
   std::vector<double> strain_;  ///< 6 components (xx, yy, zz, xy, xz, yz) per particle, owned and halo
   std::vector<Vec3> velocity_;  ///< velocity entering the viscous sums, per particle (owned and halo)
   std::vector<double> wallBuffer_;
