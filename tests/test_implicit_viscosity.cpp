@@ -5,7 +5,9 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
+#include <unistd.h>
 
 #include "sph/Simulation.hpp"
 
@@ -148,19 +150,25 @@ TEST(ImplicitViscosity, ReachesTheExplicitSolversPoiseuilleSteadyState) {
   EXPECT_LT(worst, 2e-3) << "largest difference " << worst << " of u_max";
 }
 
-TEST(ImplicitViscosity, OneRankAndAllRanksAgree) {
+class ImplicitAcrossRanks : public ::testing::TestWithParam<std::vector<std::string>> {};
+
+TEST_P(ImplicitAcrossRanks, OneRankAndAllRanksAgree) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (size < 2) GTEST_SKIP() << "needs 2 or more ranks";
-  ParamTree t = poiseuille(true);
-  t.applyOverride("time.end=0.2");
+  auto scene = [] {
+    ParamTree t = poiseuille(true);
+    t.applyOverride("time.end=0.2");
+    for (const auto& o : GetParam()) t.applyOverride(o);
+    return t;
+  };
+  ParamTree t = scene();
   Simulation parallel(MPI_COMM_WORLD, t, kQuiet);
   parallel.run();
   const GatheredParticles par = parallel.gather();
   if (rank != 0) return;
-  ParamTree ts = poiseuille(true);
-  ts.applyOverride("time.end=0.2");
+  ParamTree ts = scene();
   Simulation serial(MPI_COMM_SELF, ts, kQuiet);
   serial.run();
   const GatheredParticles ser = serial.gather();
@@ -171,6 +179,47 @@ TEST(ImplicitViscosity, OneRankAndAllRanksAgree) {
     for (int d = 0; d < 3; ++d) worst = std::max(worst, std::fabs(par.vel[i][d] - ser.vel[i][d]) / umax);
   // CG sums its dot products over ranks in another order: agreement to the solver tolerance
   EXPECT_LT(worst, 1e-10);
+}
+
+// as is, and with the decomposition redone every step (the implicit half step at the start of a
+// step must then see the rebuilt neighbour lists and halo)
+INSTANTIATE_TEST_SUITE_P(Decompositions, ImplicitAcrossRanks,
+                         ::testing::Values(std::vector<std::string>{},
+                                           std::vector<std::string>{"decomposition={rebalance_every: 1, imbalance: 1.0}"}));
+
+TEST(ImplicitViscosity, RestartContinuesTheRunExactly) {
+  // the implicit half step at the start of a step needs the neighbour lists: a restart rebuilds them
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  long pid = static_cast<long>(::getpid());
+  MPI_Bcast(&pid, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("sph_implicit_restart_" + std::to_string(pid));
+  if (rank == 0) std::filesystem::remove_all(dir);
+  MPI_Barrier(MPI_COMM_WORLD);
+  auto scene = [] {
+    ParamTree t = poiseuille(true);
+    t.applyOverride("time.end=0.2");
+    t.applyOverride("output.every_time=0.1");
+    return t;
+  };
+  ParamTree full = scene();
+  Simulation uninterrupted(MPI_COMM_WORLD, full, RunOptions{(dir / "full").string(), true, true});
+  uninterrupted.run();
+  const GatheredParticles a = uninterrupted.gather();
+  ParamTree again = scene();
+  RunOptions resume{(dir / "resumed").string(), true, true};
+  resume.restartFrom = (dir / "full" / "snapshot_0001.h5").string();  // t = 0.1 s
+  Simulation restarted(MPI_COMM_WORLD, again, resume);
+  restarted.run();
+  const GatheredParticles b = restarted.gather();
+  if (rank == 0) {
+    ASSERT_EQ(a.id, b.id);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < a.id.size(); ++i)
+      for (int d = 0; d < 3; ++d) worst = std::max(worst, std::fabs(a.vel[i][d] - b.vel[i][d]));
+    EXPECT_LE(worst, 1e-12 * 0.125);
+    std::filesystem::remove_all(dir);
+  }
 }
 
 }  // namespace

@@ -133,6 +133,11 @@ class Simulation {
   double lastGoodTime_ = 0.0;
   long lastGoodStep_ = 0;
   Particles lastGood_;  ///< the owned particles before the step in progress (written if it blows up)
+  /// Halo exchange and neighbour lists for the current positions (collective).
+  void buildNeighbours();
+  /// buildNeighbours plus the halo's densities: the state the implicit half step at the start of a
+  /// step expects, after a restart or a rebalancing (collective).
+  void buildImplicitNeighbours();
   void computeDerivatives();
   /// The context the physics terms compute in (halo refresh and rank sums bound to this run).
   PhysicsContext physicsContext();

@@ -153,13 +153,15 @@ void Simulation::rebalanceIfNeeded() {
   decomposition_ = makeDecomposition(positions, allWeights);
   exchange_.migrate(fluid_, *decomposition_);
   exchange_.checkCensus(fluid_, census_, "rebalancing", step_);
+  // the implicit half step at the start of the next step works on the current neighbour lists
+  if (hasImplicitTerms_) buildImplicitNeighbours();
   ++rebalances_;
   if (rank_ == 0 && !options_.quiet)
     std::printf("rebalanced at step %ld (work imbalance %.3f > %.3f): %s\n", step_, lastImbalance_,
                 scene_.decomposition.imbalance, decomposition_->describe().c_str());
 }
 
-void Simulation::computeDerivatives() {
+void Simulation::buildNeighbours() {
   // Halo of other ranks' particles within one kernel support of the largest h.
   double hMaxLocal = 0.0, hMax = 0.0;
   for (std::size_t i = 0; i < fluid_.nOwned; ++i) hMaxLocal = std::max(hMaxLocal, fluid_.h[i]);
@@ -176,6 +178,15 @@ void Simulation::computeDerivatives() {
   grid.cellSize = reach;
   grid.dimension = scene_.dimension;
   buildNeighbourList(fluid_, scene_.kernel, grid, neighbours_);
+}
+
+void Simulation::buildImplicitNeighbours() {
+  buildNeighbours();
+  exchange_.updateHalo(fluid_, HaloFields::Thermo);  // the halo's densities, as after computeDerivatives
+}
+
+void Simulation::computeDerivatives() {
+  buildNeighbours();
   pairsTotal_ += neighbours_.pairCount();
 
   PhysicsContext ctx = physicsContext();

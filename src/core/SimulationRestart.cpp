@@ -104,6 +104,7 @@ void Simulation::restart(const std::string& requested) {
   nextOutputTime_ = extra(h, "RestartNextOutputTime", path);
   snapshotIndex_ = static_cast<int>(std::lround(extra(h, "RestartSnapshotIndex", path))) + 1;
   restarted_ = true;
+  if (hasImplicitTerms_) buildImplicitNeighbours();  // the first implicit half step needs the neighbour lists
   if (rank_ == 0)
     std::printf("restart from %s: t = %.9g %s, step %ld\n", path.c_str(), time_, scene_.units.time.c_str(), step_);
 }

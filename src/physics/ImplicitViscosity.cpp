@@ -106,6 +106,9 @@ void implicitMorrisViscosityStep(PhysicsContext& ctx, double dt, const ImplicitV
   rz = sum(rz);
   for (std::size_t c = 0; c < 3 * owned; ++c) direction[c] = z[c];  // owned boundary entries stay 0
 
+  if (!std::isfinite(bNorm) || !std::isfinite(rz))  // global sums: every rank throws together
+    throw CollectiveError("the implicit viscosity solve met a non-finite right-hand side or residual "
+                          "(a zero density or a non-finite velocity in the neighbourhood)");
   const double target = settings.tolerance * settings.tolerance * std::max(bNorm, 1e-300);
   int iteration = 0;
   while (rz > target && iteration < settings.maxIterations) {
