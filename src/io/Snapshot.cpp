@@ -1,4 +1,5 @@
-// Snapshot: writes (collective parallel HDF5) and reads GADGET/SWIFT-layout particle snapshots.
+// Snapshot: writes GADGET/SWIFT-layout particle snapshots with collective parallel HDF5 (the reader
+// is SnapshotReader.cpp), with their XDMF descriptions.
 #include "sph/io/Snapshot.hpp"
 
 #include <hdf5.h>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "SnapshotHdf5.hpp"
 #include "sph/io/Xdmf.hpp"
 
 #ifndef SPH_VERSION
@@ -18,34 +20,7 @@
 namespace sph {
 namespace {
 
-static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
-
-enum class Type { U64, F64, I32 };
-struct Field { const char* name; Type type; int comps; };
-constexpr Field kFields[] = {{"ParticleIDs", Type::U64, 1}, {"Coordinates", Type::F64, 3},
-    {"Velocities", Type::F64, 3}, {"Masses", Type::F64, 1}, {"Densities", Type::F64, 1},
-    {"Pressures", Type::F64, 1}, {"InternalEnergies", Type::F64, 1}, {"SmoothingLengths", Type::F64, 1},
-    {"MaterialIDs", Type::I32, 1},
-    // The integrator's state at the full step, so a restart continues bit for bit:
-    {"Accelerations", Type::F64, 3}, {"InternalEnergyRates", Type::F64, 1}, {"DensityRates", Type::F64, 1},
-    {"XsphVelocities", Type::F64, 3}};
-constexpr int kNumFields = sizeof(kFields) / sizeof(kFields[0]);
-const char* const kGroupNames[2] = {"/PartType0", "/PartType1"};
-const char* const kStandardAttrs[] = {"Time", "Step", "Dimension", "NumPart_Total", "BoxSize",
-                                      "BoxMin", "Scene", "CodeVersion", "Kernel"};
-
-void* fieldData(Particles& p, int i) {
-  switch (i) {
-    case 0: return p.id.data();       case 1: return p.pos.data();
-    case 2: return p.vel.data();      case 3: return p.mass.data();
-    case 4: return p.rho.data();      case 5: return p.pressure.data();
-    case 6: return p.u.data();        case 7: return p.h.data();
-    case 8: return p.material.data(); case 9: return p.accel.data();
-    case 10: return p.dudt.data();    case 11: return p.drhodt.data();
-    default: return p.xsphVel.data();
-  }
-}
-const void* fieldData(const Particles& p, int i) { return fieldData(const_cast<Particles&>(p), i); }
+using namespace snapshot_hdf5;
 
 std::string fieldUnits(const SnapshotHeader& h, int i) {
   switch (i) {
@@ -61,90 +36,6 @@ std::string fieldUnits(const SnapshotHeader& h, int i) {
     case 12: return h.units.velocity();
     default: return "dimensionless";
   }
-}
-
-hid_t memType(Type t) {
-  return t == Type::U64 ? H5T_NATIVE_UINT64 : t == Type::F64 ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT32;
-}
-hid_t fileType(Type t) { return t == Type::U64 ? H5T_STD_U64LE : t == Type::F64 ? H5T_IEEE_F64LE : H5T_STD_I32LE; }
-
-/// Suppresses HDF5's automatic error-stack printing for its lifetime (errors become exceptions).
-struct ErrorSilencer {
-  H5E_auto2_t func = nullptr;
-  void* data = nullptr;
-  ErrorSilencer() { H5Eget_auto2(H5E_DEFAULT, &func, &data); H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
-  ~ErrorSilencer() { H5Eset_auto2(H5E_DEFAULT, func, data); }
-};
-
-herr_t innermostError(unsigned n, const H5E_error2_t* e, void* out) {
-  if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
-  return 0;
-}
-
-/// Owns one HDF5 identifier and closes it with the matching H5?close.
-class Handle {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Handle() = default;
-  Handle(hid_t id, Closer c) : id_(id), close_(c) {}
-  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
-  Handle& operator=(Handle&& o) noexcept {
-    if (this != &o) { close(); id_ = o.id_; close_ = o.close_; o.id_ = -1; }
-    return *this;
-  }
-  ~Handle() { close(); }
-  hid_t get() const { return id_; }
-  herr_t close() {
-    const herr_t r = id_ >= 0 && close_ ? close_(id_) : 0;
-    id_ = -1;
-    return r;
-  }
-
- private:
-  hid_t id_ = -1;
-  Closer close_ = nullptr;
-};
-
-/// Turns failed HDF5 calls into std::runtime_error naming the file, the operation and HDF5's reason.
-struct Checker {
-  std::string file;
-  [[noreturn]] void fail(const std::string& what) const {
-    std::string detail;
-    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermostError, &detail);
-    if (!detail.empty()) detail = " (HDF5: " + detail + ")";
-    throw std::runtime_error("snapshot '" + file + "': " + what + detail);
-  }
-  Handle make(hid_t id, Handle::Closer c, const std::string& what) const {
-    if (id < 0) fail(what);
-    return Handle(id, c);
-  }
-  void ok(herr_t r, const std::string& what) const { if (r < 0) fail(what); }
-};
-
-/// Every rank passes its local error ("" if none); if any rank failed, all throw the lowest failing
-/// rank's message.
-void agree(MPI_Comm comm, const std::string& localError) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
-  int mine = localError.empty() ? size : rank, first = size;
-  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
-  if (first == size) return;
-  std::string msg = localError;
-  int len = static_cast<int>(msg.size());
-  MPI_Bcast(&len, 1, MPI_INT, first, comm);
-  msg.resize(static_cast<std::size_t>(len));
-  MPI_Bcast(msg.data(), len, MPI_CHAR, first, comm);
-  if (rank != first) msg += " [reported by rank " + std::to_string(first) + "]";
-  throw std::runtime_error(msg);
-}
-
-/// Runs f on every rank, then agrees (collectively) whether it failed anywhere.
-template <class F>
-void stage(MPI_Comm comm, F&& f) {
-  std::string err;
-  try { f(); } catch (const std::exception& e) { err = *e.what() ? e.what() : "unknown error"; }
-  agree(comm, err);
 }
 
 // ---------------------------------------------------------------- attributes
@@ -167,56 +58,6 @@ void writeNumAttr(const Checker& c, hid_t obj, const std::string& name, hid_t me
   Handle attr = c.make(H5Acreate2(obj, name.c_str(), file, space.get(), H5P_DEFAULT, H5P_DEFAULT),
                        H5Aclose, "create attribute " + name);
   if (scalar || n > 0) c.ok(H5Awrite(attr.get(), mem, data), "write attribute " + name);
-}
-
-Handle openAttr(const Checker& c, hid_t obj, const std::string& where, const std::string& name) {
-  if (H5Aexists(obj, name.c_str()) <= 0) c.fail("missing attribute " + where + "/" + name);
-  return c.make(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + where + "/" + name);
-}
-
-hssize_t attrPoints(const Checker& c, hid_t attr, const std::string& what) {
-  Handle space = c.make(H5Aget_space(attr), H5Sclose, "get dataspace of attribute " + what);
-  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
-  if (n < 0) c.fail("get size of attribute " + what);
-  return n;
-}
-
-void readNumAttr(const Checker& c, hid_t obj, const std::string& where, const std::string& name,
-                 hid_t mem, void* out, hssize_t n) {
-  Handle attr = openAttr(c, obj, where, name);
-  const hssize_t have = attrPoints(c, attr.get(), where + "/" + name);
-  if (have != n)
-    c.fail("wrong shape: attribute " + where + "/" + name + " has " + std::to_string(have) +
-           " values, expected " + std::to_string(n));
-  c.ok(H5Aread(attr.get(), mem, out), "read attribute " + where + "/" + name);
-}
-
-std::string readStringAttr(const Checker& c, hid_t obj, const std::string& where, const std::string& name) {
-  const std::string what = where + "/" + name;
-  Handle attr = openAttr(c, obj, where, name);
-  Handle type = c.make(H5Aget_type(attr.get()), H5Tclose, "get type of attribute " + what);
-  if (H5Tget_class(type.get()) != H5T_STRING) c.fail("attribute " + what + " is not a string");
-  if (attrPoints(c, attr.get(), what) != 1) c.fail("wrong shape: attribute " + what + " is not one string");
-  Handle mem = c.make(H5Tcopy(H5T_C_S1), H5Tclose, "copy string type");
-  if (H5Tis_variable_str(type.get()) > 0) {
-    c.ok(H5Tset_size(mem.get(), H5T_VARIABLE), "set string size");
-    char* s = nullptr;
-    c.ok(H5Aread(attr.get(), mem.get(), &s), "read attribute " + what);
-    std::string out = s ? s : "";
-    H5free_memory(s);
-    return out;
-  }
-  const std::size_t size = H5Tget_size(type.get());
-  if (size == 0) c.fail("get size of attribute " + what);
-  c.ok(H5Tset_size(mem.get(), size), "set string size");
-  std::string buf(size, '\0');
-  c.ok(H5Aread(attr.get(), mem.get(), &buf[0]), "read attribute " + what);
-  return buf.substr(0, buf.find('\0'));
-}
-
-herr_t collectName(hid_t, const char* name, const H5A_info_t*, void* out) {
-  static_cast<std::vector<std::string>*>(out)->push_back(name);
-  return 0;
 }
 
 // ---------------------------------------------------------------- writing
@@ -355,101 +196,6 @@ void writeHdf5(MPI_Comm comm, const std::string& file, const SnapshotHeader& hea
   stage(comm, [&] { c.ok(fileId.close(), "close file"); });
 }
 
-// ---------------------------------------------------------------- reading
-
-void readGroup(const Checker& c, hid_t file, const char* groupName, std::uint64_t n, Particles& p) {
-  p.resize(static_cast<std::size_t>(n));
-  p.nOwned = p.size();
-  if (H5Lexists(file, groupName + 1, H5P_DEFAULT) <= 0) {
-    if (n == 0) return;
-    c.fail(std::string("missing group ") + groupName + " (NumPart_Total says " + std::to_string(n) + ")");
-  }
-  Handle g = c.make(H5Gopen2(file, groupName, H5P_DEFAULT), H5Gclose, std::string("open group ") + groupName);
-  for (int i = 0; i < kNumFields; ++i) {
-    const Field& f = kFields[i];
-    const std::string what = std::string(groupName) + "/" + f.name;
-    if (H5Lexists(g.get(), f.name, H5P_DEFAULT) <= 0) c.fail("missing dataset " + what);
-    Handle d = c.make(H5Dopen2(g.get(), f.name, H5P_DEFAULT), H5Dclose, "open dataset " + what);
-    Handle space = c.make(H5Dget_space(d.get()), H5Sclose, "get dataspace of " + what);
-    hsize_t dims[2] = {0, 0};
-    const int nd = H5Sget_simple_extent_ndims(space.get());
-    if (nd < 0) c.fail("get rank of " + what);
-    if (nd > 2) c.fail("wrong shape: " + what + " has rank " + std::to_string(nd));
-    H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-    if (nd != (f.comps == 1 ? 1 : 2) || dims[0] != n || (f.comps == 3 && dims[1] != 3))
-      c.fail("wrong shape: " + what + " is " + std::to_string(dims[0]) +
-             (nd == 2 ? " x " + std::to_string(dims[1]) : "") + ", expected " + std::to_string(n) +
-             (f.comps == 3 ? " x 3" : ""));
-    Handle type = c.make(H5Dget_type(d.get()), H5Tclose, "get type of " + what);
-    const H5T_class_t cls = H5Tget_class(type.get());
-    if (cls != H5T_INTEGER && cls != H5T_FLOAT) c.fail("wrong type: " + what + " is not numeric");
-    if (n > 0)
-      c.ok(H5Dread(d.get(), memType(f.type), H5S_ALL, H5S_ALL, H5P_DEFAULT, fieldData(p, i)),
-           "read dataset " + what + " (file truncated or corrupt?)");
-  }
-}
-
-SnapshotContents readFile(const std::string& path) {
-  const Checker c{path};
-  if (!std::ifstream(path, std::ios::binary).good())
-    throw std::runtime_error("snapshot '" + path + "': cannot open (file does not exist or is not readable)");
-  if (H5Fis_hdf5(path.c_str()) <= 0) c.fail("not a valid HDF5 file");
-  Handle file = c.make(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose,
-                       "cannot open as HDF5 (truncated or corrupt file)");
-  SnapshotContents out;
-  SnapshotHeader& h = out.header;
-  if (H5Lexists(file.get(), "Header", H5P_DEFAULT) <= 0) c.fail("missing group /Header");
-  Handle g = c.make(H5Gopen2(file.get(), "/Header", H5P_DEFAULT), H5Gclose, "open group /Header");
-  std::int32_t dim = 0;
-  std::uint64_t num[2] = {0, 0};
-  double box[3], lo[3];
-  readNumAttr(c, g.get(), "/Header", "Time", H5T_NATIVE_DOUBLE, &h.time, 1);
-  readNumAttr(c, g.get(), "/Header", "Step", H5T_NATIVE_INT64, &h.step, 1);
-  readNumAttr(c, g.get(), "/Header", "Dimension", H5T_NATIVE_INT32, &dim, 1);
-  readNumAttr(c, g.get(), "/Header", "NumPart_Total", H5T_NATIVE_UINT64, num, 2);
-  readNumAttr(c, g.get(), "/Header", "BoxSize", H5T_NATIVE_DOUBLE, box, 3);
-  readNumAttr(c, g.get(), "/Header", "BoxMin", H5T_NATIVE_DOUBLE, lo, 3);
-  h.dimension = dim;
-  h.boxSize = {box[0], box[1], box[2]};
-  h.boxMin = {lo[0], lo[1], lo[2]};
-  h.scene = readStringAttr(c, g.get(), "/Header", "Scene");
-  h.kernel = readStringAttr(c, g.get(), "/Header", "Kernel");
-
-  std::vector<std::string> names;
-  hsize_t idx = 0;
-  if (H5Aiterate2(g.get(), H5_INDEX_CRT_ORDER, H5_ITER_INC, &idx, collectName, &names) < 0) {
-    names.clear();
-    idx = 0;
-    c.ok(H5Aiterate2(g.get(), H5_INDEX_NAME, H5_ITER_INC, &idx, collectName, &names), "list /Header attributes");
-  }
-  for (const std::string& name : names) {
-    bool standard = false;
-    for (const char* s : kStandardAttrs) standard = standard || name == s;
-    if (standard) continue;
-    Handle attr = openAttr(c, g.get(), "/Header", name);
-    Handle type = c.make(H5Aget_type(attr.get()), H5Tclose, "get type of attribute /Header/" + name);
-    const H5T_class_t cls = H5Tget_class(type.get());
-    if (cls != H5T_FLOAT && cls != H5T_INTEGER) continue;  // only numeric extras are ours
-    std::vector<double> values(static_cast<std::size_t>(attrPoints(c, attr.get(), "/Header/" + name)));
-    if (!values.empty())
-      c.ok(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, values.data()), "read attribute /Header/" + name);
-    h.extraAttributes.emplace_back(name, std::move(values));
-  }
-  c.ok(g.close(), "close group /Header");
-
-  if (H5Lexists(file.get(), "Units", H5P_DEFAULT) <= 0) c.fail("missing group /Units");
-  Handle u = c.make(H5Gopen2(file.get(), "/Units", H5P_DEFAULT), H5Gclose, "open group /Units");
-  h.units.length = readStringAttr(c, u.get(), "/Units", "Length");
-  h.units.mass = readStringAttr(c, u.get(), "/Units", "Mass");
-  h.units.time = readStringAttr(c, u.get(), "/Units", "Time");
-  c.ok(u.close(), "close group /Units");
-
-  readGroup(c, file.get(), kGroupNames[0], num[0], out.fluid);
-  readGroup(c, file.get(), kGroupNames[1], num[1], out.boundary);
-  c.ok(file.close(), "close file");
-  return out;
-}
-
 XdmfGrid xdmfGrid(const char* name, const char* group, std::uint64_t count) {
   XdmfGrid g{name, group, count, {}};
   for (const Field& f : kFields)
@@ -490,15 +236,6 @@ void writeSnapshot(MPI_Comm comm, const std::string& path, const SnapshotHeader&
     }
   }
   agree(comm, err);
-}
-
-SnapshotContents readSnapshot(MPI_Comm comm, const std::string& path) {
-  ErrorSilencer silence;
-  SnapshotContents out;
-  std::string err;
-  try { out = readFile(path); } catch (const std::exception& e) { err = e.what(); }
-  agree(comm, err);  // all ranks read the same file; throw everywhere if any rank failed
-  return out;
 }
 
 std::string snapshotFileName(const std::string& directory, int index) {

@@ -1,0 +1,130 @@
+// SnapshotHdf5: the HDF5 plumbing shared by the snapshot writer (Snapshot.cpp) and reader
+// (SnapshotReader.cpp): the dataset table, owned handles, error checks and the collective agreement.
+#pragma once
+#include <hdf5.h>
+#include <mpi.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sph/io/Snapshot.hpp"
+
+namespace sph {
+namespace snapshot_hdf5 {
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
+
+enum class Type { U64, F64, I32 };
+struct Field { const char* name; Type type; int comps; };
+inline constexpr Field kFields[] = {{"ParticleIDs", Type::U64, 1}, {"Coordinates", Type::F64, 3},
+    {"Velocities", Type::F64, 3}, {"Masses", Type::F64, 1}, {"Densities", Type::F64, 1},
+    {"Pressures", Type::F64, 1}, {"InternalEnergies", Type::F64, 1}, {"SmoothingLengths", Type::F64, 1},
+    {"MaterialIDs", Type::I32, 1},
+    // The integrator's state at the full step, so a restart continues bit for bit:
+    {"Accelerations", Type::F64, 3}, {"InternalEnergyRates", Type::F64, 1}, {"DensityRates", Type::F64, 1},
+    {"XsphVelocities", Type::F64, 3}};
+inline constexpr int kNumFields = sizeof(kFields) / sizeof(kFields[0]);
+inline const char* const kGroupNames[2] = {"/PartType0", "/PartType1"};
+inline const char* const kStandardAttrs[] = {"Time", "Step", "Dimension", "NumPart_Total", "BoxSize",
+                                      "BoxMin", "Scene", "CodeVersion", "Kernel"};
+
+inline void* fieldData(Particles& p, int i) {
+  switch (i) {
+    case 0: return p.id.data();       case 1: return p.pos.data();
+    case 2: return p.vel.data();      case 3: return p.mass.data();
+    case 4: return p.rho.data();      case 5: return p.pressure.data();
+    case 6: return p.u.data();        case 7: return p.h.data();
+    case 8: return p.material.data(); case 9: return p.accel.data();
+    case 10: return p.dudt.data();    case 11: return p.drhodt.data();
+    default: return p.xsphVel.data();
+  }
+}
+inline const void* fieldData(const Particles& p, int i) { return fieldData(const_cast<Particles&>(p), i); }
+
+inline hid_t memType(Type t) {
+  return t == Type::U64 ? H5T_NATIVE_UINT64 : t == Type::F64 ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT32;
+}
+inline hid_t fileType(Type t) { return t == Type::U64 ? H5T_STD_U64LE : t == Type::F64 ? H5T_IEEE_F64LE : H5T_STD_I32LE; }
+
+/// Suppresses HDF5's automatic error-stack printing for its lifetime (errors become exceptions).
+struct ErrorSilencer {
+  H5E_auto2_t func = nullptr;
+  void* data = nullptr;
+  ErrorSilencer() { H5Eget_auto2(H5E_DEFAULT, &func, &data); H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  ~ErrorSilencer() { H5Eset_auto2(H5E_DEFAULT, func, data); }
+};
+
+inline herr_t innermostError(unsigned n, const H5E_error2_t* e, void* out) {
+  if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+  return 0;
+}
+
+/// Owns one HDF5 identifier and closes it with the matching H5?close.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer c) : id_(id), close_(c) {}
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) { close(); id_ = o.id_; close_ = o.close_; o.id_ = -1; }
+    return *this;
+  }
+  ~Handle() { close(); }
+  hid_t get() const { return id_; }
+  herr_t close() {
+    const herr_t r = id_ >= 0 && close_ ? close_(id_) : 0;
+    id_ = -1;
+    return r;
+  }
+
+ private:
+  hid_t id_ = -1;
+  Closer close_ = nullptr;
+};
+
+/// Turns failed HDF5 calls into std::runtime_error naming the file, the operation and HDF5's reason.
+struct Checker {
+  std::string file;
+  [[noreturn]] void fail(const std::string& what) const {
+    std::string detail;
+    H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermostError, &detail);
+    if (!detail.empty()) detail = " (HDF5: " + detail + ")";
+    throw std::runtime_error("snapshot '" + file + "': " + what + detail);
+  }
+  Handle make(hid_t id, Handle::Closer c, const std::string& what) const {
+    if (id < 0) fail(what);
+    return Handle(id, c);
+  }
+  void ok(herr_t r, const std::string& what) const { if (r < 0) fail(what); }
+};
+
+/// Every rank passes its local error ("" if none); if any rank failed, all throw the lowest failing
+/// rank's message.
+inline void agree(MPI_Comm comm, const std::string& localError) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  int mine = localError.empty() ? size : rank, first = size;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
+  if (first == size) return;
+  std::string msg = localError;
+  int len = static_cast<int>(msg.size());
+  MPI_Bcast(&len, 1, MPI_INT, first, comm);
+  msg.resize(static_cast<std::size_t>(len));
+  MPI_Bcast(msg.data(), len, MPI_CHAR, first, comm);
+  if (rank != first) msg += " [reported by rank " + std::to_string(first) + "]";
+  throw std::runtime_error(msg);
+}
+
+/// Runs f on every rank, then agrees (collectively) whether it failed anywhere.
+template <class F>
+inline void stage(MPI_Comm comm, F&& f) {
+  std::string err;
+  try { f(); } catch (const std::exception& e) { err = *e.what() ? e.what() : "unknown error"; }
+  agree(comm, err);
+}
+
+}  // namespace snapshot_hdf5
+}  // namespace sph
