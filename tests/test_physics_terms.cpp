@@ -217,6 +217,16 @@ TEST(ParticleShifting, UniformLatticeStaysAndACrowdedParticleIsPushedBack) {
   EXPECT_EQ(norm(p.xsphVel[centre]), 0.0);
 }
 
+/// The viscous accelerations alone (accel zeroed first) of one laminar-viscosity term on one rank.
+void viscousAccelerations(Particles& p, const NeighbourList& nl, const SceneConfig& s,
+                          LaminarViscosity::Formulation f, bool extrapolateBoundary = false) {
+  LaminarViscosity term(f, extrapolateBoundary);
+  PhysicsContext ctx{p, nl, s};
+  ctx.refreshHalo = [](std::vector<double>&, int) {};  // one rank, no halo
+  for (auto& a : p.accel) a = Vec3{};
+  term.compute(ctx);
+}
+
 /// A 16 x 16 lattice whose bottom three rows are wall (boundary) particles, Tait EOS with gamma = 1.
 Particles wallBox(SceneConfig& s, double dx) {
   s.materials[0].eos.type = EosConfig::Type::Tait;
@@ -277,11 +287,7 @@ TEST(WallExtrapolation, MirroredWallVelocityKeepsTheShearOfALinearFlow) {
     if (!p.isBoundary[i]) p.vel[i] = p.velPred[i] = Vec3{gamma * (p.pos[i].y - yWall), 0, 0};
   const NeighbourList nl = neighboursOf(p, s);
   auto firstRowForce = [&](bool extrapolate) {
-    LaminarViscosity term(LaminarViscosity::Formulation::Morris, extrapolate);
-    PhysicsContext ctx{p, nl, s};
-    ctx.refreshHalo = [](std::vector<double>&, int) {};
-    for (auto& a : p.accel) a = Vec3{};
-    term.compute(ctx);
+    viscousAccelerations(p, nl, s, LaminarViscosity::Formulation::Morris, extrapolate);
     double worst = 0.0;
     for (std::size_t i = 0; i < p.nOwned; ++i)
       if (!p.isBoundary[i] && p.pos[i].y < yWall + dx && p.pos[i].x > 4 * dx && p.pos[i].x < 12 * dx)
@@ -308,11 +314,7 @@ TEST(ViscosityNullSpace, StrainRateFormDoesNotDampTheCheckerboardMode) {
   });
   const NeighbourList nl = neighboursOf(p, s);
   auto largestInterior = [&](LaminarViscosity::Formulation f) {
-    LaminarViscosity term(f);
-    PhysicsContext ctx{p, nl, s};
-    ctx.refreshHalo = [](std::vector<double>&, int) {};
-    for (auto& a : p.accel) a = Vec3{};
-    term.compute(ctx);
+    viscousAccelerations(p, nl, s, f);
     double worst = 0.0;
     for (std::size_t i = 0; i < p.nOwned; ++i)
       if (interior(p.pos[i], 9 * dx, n * dx - 9 * dx)) worst = std::max(worst, norm(p.accel[i]));
