@@ -43,10 +43,21 @@ sph_add_test(test_steady_state test_steady_state.cpp RANKS 1 2)
 sph_add_test(test_implicit_viscosity test_implicit_viscosity.cpp RANKS 1 2)
 sph_add_test(test_eos test_eos.cpp RANKS 1)
 
-# The Python reference solution of the cavity (python/cavity_reference.py); skipped without numpy.
+# The Python package python/sph, found through PYTHONPATH (no pip install needed); each test exits 77
+# (skipped) without numpy/h5py. python_cavity_reference: the cavity reference solution;
+# python_riemann: the exact Riemann solver against Toro; python_kernel_density: the Python kernels
+# recompute the solver's summation density from its snapshots to 1e-12 (runs build/sph on small scenes).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
+  set(SPH_PYTHON_ENV "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
   add_test(NAME python_cavity_reference
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/test_cavity_reference.py)
-  set_tests_properties(python_cavity_reference PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_cavity_reference.py)
+  add_test(NAME python_riemann
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_riemann.py)
+  add_test(NAME python_kernel_density
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_kernel_density.py $<TARGET_FILE:sph>)
+  set_tests_properties(python_cavity_reference python_riemann python_kernel_density PROPERTIES
+    SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${SPH_PYTHON_ENV}")
+  set_tests_properties(python_kernel_density PROPERTIES
+    ENVIRONMENT "${SPH_PYTHON_ENV};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()

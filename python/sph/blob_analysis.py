@@ -1,6 +1,6 @@
-"""blob_analysis.py: fit the sinking-blob terminal speed against viscosity (log-log exponents with errors), draw figures S.7, write fit.yaml.
+"""sph.blob_analysis: fit the sinking-blob terminal speed against viscosity (log-log exponents with errors), draw figures S.7, write fit.yaml.
 
-usage: python3 python/blob_analysis.py OUT     (OUT holds sweep.csv from python/blob_sweep.py)
+usage: python3 -m sph.blob_analysis OUT     (OUT holds sweep.csv from python3 -m sph.blob_sweep)
 
 Fits log10 v = a + b log10 mu by least squares (v = mean max fluid speed over the sinking phase), with
 the standard error of the slope b, over: all runs; the low-Re runs (Re < 0.1, to compare with Stokes'
@@ -81,7 +81,7 @@ def yaml_value(v):
 
 
 def write_fit_yaml(path, fits, seed, local, rows, verdict):
-    lines = ["# sinking-blob viscosity sweep: fits of the terminal speed v [m/s] against mu [Pa s] (blob_analysis.py)",
+    lines = ["# sinking-blob viscosity sweep: fits of the terminal speed v [m/s] against mu [Pa s] (sph.blob_analysis)",
              "# loglog fits: log10 v = intercept + exponent log10 mu; exponent_se = standard error of the slope"]
     for key, (desc, f, sel) in fits.items():
         lines += [f"{key}:", f"  description: \"{desc}\"", f"  points: {f['n']}",

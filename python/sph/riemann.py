@@ -1,18 +1,15 @@
-# sph_snapshot: reads the solver's HDF5 snapshots into numpy arrays and provides an independent exact Riemann solver (Toro 2009, ch. 4) for the plotting scripts.
-"""Snapshot reader and exact ideal-gas Riemann solution.
-
-read_snapshot(path) returns a Snapshot whose particle arrays are sorted by ParticleIDs;
-read_boundary(path) does the same for the boundary (wall) particles in /PartType1.
+# sph.riemann: exact solution of the ideal-gas Riemann problem (Toro 2009, ch. 4) in numpy, independent of the C++ sph::ExactRiemannSolver, and the L1 errors of shock-tube runs against it.
+"""Exact ideal-gas Riemann solution.
 
 ExactRiemann is a pure-numpy exact solver of the 1D Euler Riemann problem for an ideal gas,
 after E. F. Toro (2009), "Riemann Solvers and Numerical Methods for Fluid Dynamics", 3rd ed.,
 ch. 4 (pressure function sec. 4.2, sampling sec. 4.5). It is written separately from the C++
 sph::ExactRiemannSolver (it finds p* by bisection, not Newton iteration) so the two cross-check.
+riemann_problem_from_header reads the problem a Sod snapshot's /Header carries; l1_errors gives the
+volume-weighted L1 errors of particle fields against the solution.
 
-Run this file as a script for a self-check against Toro's Table 4.3.
+python3 -m sph.riemann runs a self-check against Toro's Tables 4.1/4.3.
 """
-from dataclasses import dataclass, field
-
 import numpy as np
 
 # The project's Sod problem: (rho, u, p) left | right, gamma, x0.
@@ -20,105 +17,6 @@ SOD_LEFT = (1.0, 0.0, 1.0)
 SOD_RIGHT = (0.25, 0.0, 0.1795)
 SOD_GAMMA = 1.4
 SOD_X0 = 0.0
-
-
-def _text(value):
-    """An HDF5 string attribute (bytes, str or 0-d/1-element array) as str."""
-    if isinstance(value, np.ndarray):
-        value = value.item() if value.size == 1 else value.tolist()
-    if isinstance(value, bytes):
-        return value.decode("utf-8", "replace")
-    return str(value)
-
-
-def _attrs(obj):
-    out = {}
-    for key, value in obj.attrs.items():
-        if isinstance(value, (bytes, str)) or (isinstance(value, np.ndarray) and value.dtype.kind in "SUO"):
-            out[key] = _text(value)
-        else:
-            out[key] = value
-    return out
-
-
-@dataclass
-class Snapshot:
-    path: str
-    time: float
-    step: int
-    dimension: int
-    kernel: str
-    scene: str
-    header: dict          # every /Header attribute
-    units: dict           # /Units attributes: Length, Mass, Time
-    dataset_units: dict   # dataset name (of the group read) -> its "Units" attribute
-    ids: np.ndarray
-    pos: np.ndarray       # (N, 3)
-    vel: np.ndarray       # (N, 3)
-    mass: np.ndarray
-    rho: np.ndarray
-    pressure: np.ndarray
-    u: np.ndarray         # specific internal energy
-    h: np.ndarray
-    material: np.ndarray = field(default=None)
-
-    @property
-    def x(self):
-        return self.pos[:, 0]
-
-    @property
-    def vx(self):
-        return self.vel[:, 0]
-
-    def unit(self, dataset, default=""):
-        return self.dataset_units.get(dataset, default)
-
-
-def read_snapshot(path, part_type="PartType0"):
-    """Read one snapshot file (layout of the solver's HDF5 writer); arrays sorted by ParticleIDs.
-    part_type selects the particle group: "PartType0" (fluid, the default) or "PartType1"
-    (boundary/wall particles, see read_boundary)."""
-    import h5py
-
-    with h5py.File(path, "r") as f:
-        header = _attrs(f["Header"]) if "Header" in f else {}
-        units = _attrs(f["Units"]) if "Units" in f else {}
-        if part_type not in f:
-            raise KeyError(f"{path} has no particle group /{part_type}")
-        g = f[part_type]
-        ids = np.asarray(g["ParticleIDs"][...], dtype=np.uint64)
-        order = np.argsort(ids, kind="stable")
-        data, dunits = {}, {}
-        for name in g:
-            arr = np.asarray(g[name][...])
-            data[name] = arr[order] if arr.shape[:1] == ids.shape else arr
-            if "Units" in g[name].attrs:
-                dunits[name] = _text(g[name].attrs["Units"])
-
-    def vec(name):
-        a = np.asarray(data[name], dtype=float)
-        return a.reshape(len(ids), -1) if a.ndim == 1 else a
-
-    return Snapshot(
-        path=str(path),
-        time=float(np.asarray(header.get("Time", 0.0)).ravel()[0]),
-        step=int(np.asarray(header.get("Step", 0)).ravel()[0]),
-        dimension=int(np.asarray(header.get("Dimension", 1)).ravel()[0]),
-        kernel=_text(header.get("Kernel", "")),
-        scene=_text(header.get("Scene", "")),
-        header=header, units=units, dataset_units=dunits,
-        ids=ids[order], pos=vec("Coordinates"), vel=vec("Velocities"),
-        mass=np.asarray(data["Masses"], dtype=float), rho=np.asarray(data["Densities"], dtype=float),
-        pressure=np.asarray(data["Pressures"], dtype=float),
-        u=np.asarray(data["InternalEnergies"], dtype=float),
-        h=np.asarray(data["SmoothingLengths"], dtype=float),
-        material=np.asarray(data["MaterialIDs"]) if "MaterialIDs" in data else None,
-    )
-
-
-def read_boundary(path):
-    """The boundary (wall) particles, /PartType1, of a snapshot as a Snapshot (same fields)."""
-    return read_snapshot(path, part_type="PartType1")
 
 
 def riemann_problem_from_header(header):
@@ -275,7 +173,7 @@ def _selftest():
         close(value, published)
     for value, published in zip(s.waves(0.2), ("-0.23664", "-0.07510", "0.13462", "0.29695", "0.29695")):
         close(value, published)
-    print("sph_snapshot self-test passed: p* = %.9g u* = %.9g" % (s.p_star, s.u_star))
+    print("sph.riemann self-test passed: p* = %.9g u* = %.9g" % (s.p_star, s.u_star))
 
 
 if __name__ == "__main__":

@@ -1,7 +1,7 @@
-# plot_cavity: plots an SPH shear-driven cavity run (Liu & Liu 2003, sec. 4.3) and validates its centre-line velocities and vortex centre against python/cavity_reference.py.
+# sph.plot_cavity: plots an SPH shear-driven cavity run (Liu & Liu 2003, sec. 4.3) and validates its centre-line velocities and vortex centre against sph.cavity_reference.
 """Usage:
-    python3 python/plot_cavity.py OUTPUT_DIR [--lid-velocity 1e-3] [--length 1e-3] [--re 1]
-                                  [--out DIR] [--points 41] [--ref-n 129]
+    python3 -m sph.plot_cavity OUTPUT_DIR [--lid-velocity 1e-3] [--length 1e-3] [--re 1]
+                               [--out DIR] [--points 41] [--ref-n 129]
 
 Reads the first and last OUTPUT_DIR/snapshot_*.h5 (sorted by name) and writes to --out
 (default OUTPUT_DIR):
@@ -14,7 +14,8 @@ and OUTPUT_DIR/cavity_validation.yaml with the numbers it prints.
 
 SPH values at a point are Shepard-normalised kernel interpolations from the fluid particles,
 f(r) = sum_j f_j V_j W(|r - r_j|, h_j) / sum_j V_j W(|r - r_j|, h_j), V_j = m_j / rho_j, with
-the 2D Wendland C2 kernel W = 7/(4 pi h^2) (1 - q/2)^4 (2 q + 1), q = r/h < 2. The lines are
+the 2D Wendland C2 kernel W = 7/(4 pi h^2) (1 - q/2)^4 (2 q + 1), q = r/h < 2 (sph.kernels, the
+solver's own definition). The lines are
 sampled at --points points spanning the fluid particles' extent. The SPH vortex centre is the
 minimum of the stream function psi(x, y) = int_0^y u dy' (u = 0 on the bottom wall) of the
 velocity interpolated to a fine grid, refined by a quadratic fit; the point of least speed
@@ -22,20 +23,13 @@ near it is given as a cross-check. Fluid particles outside [0, L]^2 are counted 
 snapshot (the 'no particle crosses a wall' check).
 """
 import argparse
-import glob
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import cavity_reference  # noqa: E402
-import sph_snapshot  # noqa: E402
-
-
-def wendland_c2_2d(r, h):
-    q = r / h
-    return np.where(q < 2.0, 7.0 / (4.0 * np.pi * h * h) * (1.0 - 0.5 * q) ** 4 * (2.0 * q + 1.0), 0.0)
+from sph import cavity_reference, snapshot as sph_snapshot
+from sph.kernels import wendland_c2
 
 
 def shepard(points, pos, h, vol, values, chunk=2000):
@@ -46,7 +40,7 @@ def shepard(points, pos, h, vol, values, chunk=2000):
     for a in range(0, len(points), chunk):
         p = points[a:a + chunk]
         r = np.hypot(p[:, None, 0] - pos[None, :, 0], p[:, None, 1] - pos[None, :, 1])
-        w = wendland_c2_2d(r, h[None, :]) * vol[None, :]
+        w = wendland_c2(r, h[None, :], 2) * vol[None, :]
         s = w.sum(axis=1)
         ok = s > 0.0
         out[a:a + chunk][ok] = (w[ok] @ values) / s[ok, None]
@@ -245,7 +239,7 @@ def plot_centrelines(prof, ys, xs, u_sph, v_sph, t_last, history, re, out_png, m
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python3 -m sph.plot_cavity", description=__doc__.split("\n")[0])
     ap.add_argument("output_dir")
     ap.add_argument("--lid-velocity", type=float, default=1e-3, help="U [m/s] (default 1e-3)")
     ap.add_argument("--length", type=float, default=1e-3, help="box side L [m] (default 1e-3)")
@@ -256,7 +250,7 @@ def main(argv=None):
     ap.add_argument("--window-from", type=float, default=None,
                     help="snapshots at t >= this [s] form the steady window (default: the last half of the run)")
     args = ap.parse_args(argv)
-    paths = sorted(glob.glob(os.path.join(args.output_dir, "snapshot_*.h5")))
+    paths = sph_snapshot.snapshot_paths(args.output_dir)
     if not paths:
         print(f"no snapshot_*.h5 in {args.output_dir}", file=sys.stderr)
         return 1
@@ -359,7 +353,7 @@ def main(argv=None):
         ("fluid_particles_outside_box", f"[{', '.join(str(c) for c in outside)}]", "per snapshot"),
         ("fluid_particles_outside_box_max", f"{max(outside)}", None),
     ]
-    text = "# cavity validation written by python/plot_cavity.py\n" + "".join(
+    text = "# cavity validation written by python3 -m sph.plot_cavity\n" + "".join(
         f"{k}: {v}" + (f"  # {c}" if c else "") + "\n" for k, v, c in rows)
     with open(os.path.join(args.output_dir, "cavity_validation.yaml"), "w") as f:
         f.write(text)

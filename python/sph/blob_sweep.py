@@ -1,8 +1,8 @@
-"""blob_sweep.py: run the sinking-blob scene over a list of viscosities and tabulate terminal speed, Re, step limit and checks.
+"""sph.blob_sweep: run the sinking-blob scene over a list of viscosities and tabulate terminal speed, Re, step limit and checks.
 
-usage: python3 python/blob_sweep.py [--viscosities 1e-3 1e-2 1e-1 1 10 5e3] [--ranks 2] [--out output/blob_sweep]
-       python3 python/blob_sweep.py --collect-only --out OUT   (tables from runs already in OUT/mu_<value>/)
-       python3 python/blob_sweep.py --plan MU                  (prints: label t_end every_time; for the Slurm script)
+usage: python3 -m sph.blob_sweep [--viscosities 1e-3 1e-2 1e-1 1 10 5e3] [--ranks 2] [--out output/blob_sweep]
+       python3 -m sph.blob_sweep --collect-only --out OUT   (tables from runs already in OUT/mu_<value>/)
+       python3 -m sph.blob_sweep --plan MU                  (prints: label t_end every_time; for the Slurm script)
 
 Each run goes to OUT/mu_<label>/ (label = f"{mu:g}"), all three materials get viscosity mu, and
 t_end = min(0.05 s, 20 max(R^2 rho/mu, mu/(rho c^2))), capped at 6e4 steps (see t_end_for); from 10 Pa s on
@@ -20,14 +20,13 @@ import csv
 import math
 import os
 import subprocess
-import sys
 import time
 from collections import Counter
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sod_table import read_errors  # noqa: E402
+from sph.run_summary import read_errors
+from sph.snapshot import read_snapshot, snapshot_paths
 
 L = 1.0e-3            # m, cavity side
 R = 1.5e-4            # m, blob radius
@@ -132,11 +131,10 @@ def read_timeseries(path):
 
 def snapshot_checks(rundir):
     """Blob centroid height per snapshot, first/last total mass, fluid particles outside [0, L]^2."""
-    from sph_snapshot import read_snapshot
-    files = sorted(f for f in os.listdir(rundir) if f.startswith("snapshot_") and f.endswith(".h5"))
+    files = snapshot_paths(rundir)
     times, yc, outside, masses = [], [], [], []
     for name in files:
-        s = read_snapshot(os.path.join(rundir, name))
+        s = read_snapshot(name)
         x, y = s.pos[:, 0], s.pos[:, 1]
         out = (x < 0.0) | (x > L) | (y < 0.0) | (y > L)
         outside.append(int(np.count_nonzero(out)))
@@ -293,7 +291,7 @@ def run_one(mu, out, ranks, mpirun):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python3 -m sph.blob_sweep", description=__doc__.splitlines()[0])
     ap.add_argument("--viscosities", type=float, nargs="+", default=DEFAULT_MUS, help="Pa s")
     ap.add_argument("--ranks", type=int, default=2)
     ap.add_argument("--out", default="output/blob_sweep")

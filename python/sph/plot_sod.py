@@ -1,7 +1,7 @@
-# plot_sod: plots SPH snapshots of a shock tube against the exact Riemann solution (Toro 2009, ch. 4) and prints their volume-weighted L1 errors.
+# sph.plot_sod: plots SPH snapshots of a shock tube against the exact Riemann solution (Toro 2009, ch. 4) and prints their volume-weighted L1 errors.
 """Usage:
-    python3 python/plot_sod.py SNAPSHOT.h5 [more snapshots...] --out FIG.png [--title T]
-                               [--window -0.35 0.35]
+    python3 -m sph.plot_sod SNAPSHOT.h5 [more snapshots...] --out FIG.png [--title T]
+                            [--window -0.35 0.35]
 
 One 2x2 figure (density, velocity, pressure, internal energy against x) per snapshot: SPH
 particles as blue dots, the exact solution at the snapshot's time as a red line. The Riemann
@@ -21,8 +21,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import sph_snapshot  # noqa: E402
+from sph.riemann import ExactRiemann, l1_errors, riemann_problem_from_header
+from sph.snapshot import read_snapshot
 
 
 def output_paths(inputs, out):
@@ -57,13 +57,12 @@ def plot_snapshot(path, out_png, title=None, window=(-0.35, 0.35)):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    snap = sph_snapshot.read_snapshot(path)
-    left, right, gamma, x0 = sph_snapshot.riemann_problem_from_header(snap.header)
-    exact = sph_snapshot.ExactRiemann(left, right, gamma, x0)
+    snap = read_snapshot(path)
+    left, right, gamma, x0 = riemann_problem_from_header(snap.header)
+    exact = ExactRiemann(left, right, gamma, x0)
     t = snap.time
     x, vx = snap.x, snap.vx
-    err = sph_snapshot.l1_errors(x, snap.mass, snap.rho, vx, snap.pressure, snap.u, exact, t,
-                                 window[0], window[1])
+    err = l1_errors(x, snap.mass, snap.rho, vx, snap.pressure, snap.u, exact, t, window[0], window[1])
     print(f"{path}: t = {t:.6g} {snap.units.get('Time', '')}, step {snap.step}, kernel {snap.kernel or '?'}, "
           f"{err['particles']} particles in ({window[0]:g}, {window[1]:g})")
     print(f"  L1 errors: density {err['density']:.6e}  velocity {err['velocity']:.6e}  "
@@ -107,7 +106,8 @@ def plot_snapshot(path, out_png, title=None, window=(-0.35, 0.35)):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description="Plot SPH shock-tube snapshots against the exact solution.")
+    ap = argparse.ArgumentParser(prog="python3 -m sph.plot_sod",
+                                 description="Plot SPH shock-tube snapshots against the exact solution.")
     ap.add_argument("snapshots", nargs="+", help="HDF5 snapshot files")
     ap.add_argument("--out", help="figure (.png, one snapshot) or folder for the figures")
     ap.add_argument("--title", help="figure title (default: the snapshot's Scene)")

@@ -1,29 +1,11 @@
-"""sod_table.py: print the table of L1 errors of Sod runs from the errors.yaml each run writes.
+"""sph.sod_table: print the table of L1 errors of Sod runs from the errors.yaml each run writes.
 
-usage: python3 python/sod_table.py OUTPUT_DIR [OUTPUT_DIR ...]
+usage: python3 -m sph.sod_table OUTPUT_DIR [OUTPUT_DIR ...]
 """
 import os
 import sys
 
-
-def read_errors(path):
-    """Read the flat errors.yaml the solver writes (keys, and the nested l1 map) without PyYAML."""
-    values, section = {}, None
-    with open(path) as f:
-        for line in f:
-            text = line.split("#", 1)[0].rstrip()
-            if not text.strip():
-                continue
-            key, _, value = text.strip().partition(":")
-            value = value.strip()
-            if line.startswith("  ") and section:
-                values[section + "." + key] = value
-            elif value == "":
-                section = key
-            else:
-                section = None
-                values[key] = value
-    return values
+from sph.run_summary import read_errors
 
 
 def main(dirs):

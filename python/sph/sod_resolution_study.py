@@ -1,7 +1,7 @@
-# sod_resolution_study.py: run the four Sod scenes at several resolutions and tabulate/plot L1 error against cost.
+# sph.sod_resolution_study: run the four Sod scenes at several resolutions and tabulate/plot L1 error against cost.
 """Resolution study of the Sod shock tube for every kernel.
 
-usage: python3 python/sod_resolution_study.py [--ranks 2] [--factors 1 2 4 8] [--out output/resolution]
+usage: python3 -m sph.sod_resolution_study [--ranks 2] [--factors 1 2 4 8] [--out output/resolution]
 
 For each scene in cases/sod_{gaussian,cubic_spline,mixed,spiky}.yaml and each factor f, the solver is
 run with both lattice spacings, the smoothing length h and the fixed step dt divided by f (400 f
@@ -22,10 +22,12 @@ import time
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sod_table import read_errors  # noqa: E402
+from sph.run_summary import read_errors
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# the checkout (python/sph/ is two levels down; an installed copy elsewhere: the current directory)
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+if not os.path.isdir(os.path.join(ROOT, "cases")):
+    ROOT = os.getcwd()
 SCENES = ["sod_gaussian", "sod_cubic_spline", "sod_mixed", "sod_spiky"]
 UNITS = {"density": "kg/m", "velocity": "m/s", "pressure": "N (kg m/s^2)", "internal_energy": "J/kg (m^2/s^2)"}
 FIELDS = ["density", "velocity", "pressure", "internal_energy"]
@@ -164,7 +166,7 @@ def plot(rows, path):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python3 -m sph.sod_resolution_study", description=__doc__.split("\n")[0])
     ap.add_argument("--ranks", type=int, default=2, help="MPI ranks per run (default 2)")
     ap.add_argument("--factors", type=int, nargs="+", default=[1, 2, 4, 8],
                     help="resolution factors: spacings, h and dt divided by each (default 1 2 4 8)")

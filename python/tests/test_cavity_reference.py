@@ -1,16 +1,13 @@
-# test_cavity_reference: plain-assert checks of python/cavity_reference.py (boundary conditions, convergence, Stokes-limit symmetry, grid convergence); run as python3 python/test_cavity_reference.py.
-"""Exits non-zero (AssertionError) on the first failure. No pytest needed; about 5 s."""
-import os
-import sys
-
+# test_cavity_reference: plain-assert checks of sph.cavity_reference (boundary conditions, convergence, Stokes-limit symmetry, grid convergence).
+"""Run as python3 python/tests/test_cavity_reference.py (with the package installed, or PYTHONPATH=python).
+Exits non-zero (AssertionError) on the first failure, 77 (skipped) without numpy. No pytest needed; about 5 s."""
 try:
     import numpy as np
 except ImportError:  # ctest counts exit code 77 as skipped
     print("numpy is not installed: skipped (bash tools/install_deps.sh --python)")
     raise SystemExit(77)
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import cavity_reference as cr  # noqa: E402
+from sph import cavity_reference as cr
 
 
 def discrete_residuals(sol):

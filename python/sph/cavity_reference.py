@@ -1,4 +1,4 @@
-# cavity_reference: independent steady stream-function/vorticity finite-difference solution of the 2D lid-driven cavity, the reference for the SPH cavity runs.
+# sph.cavity_reference: independent steady stream-function/vorticity finite-difference solution of the 2D lid-driven cavity, the reference for the SPH cavity runs.
 """Steady incompressible flow in the unit square, lid y = 1 moving at u = 1 in +x, other walls
 at rest, in units of the box size L and the lid speed U (Re = U L / nu).
 
@@ -14,8 +14,8 @@ until the residual (below) is under tol.
 Arrays are indexed [j, i]: row j is y = y[j], column i is x = x[i] (matplotlib's 'xy' layout).
 
 Usage:
-    python3 python/cavity_reference.py [--re 1] [--n 129] [--tol 1e-8]
-                                       [--out output/cavity_reference.npz] [--study 65 129 257]
+    python3 -m sph.cavity_reference [--re 1] [--n 129] [--tol 1e-8]
+                                    [--out output/cavity_reference.npz] [--study 65 129 257]
 """
 import argparse
 import os
@@ -236,7 +236,7 @@ def grid_study(re, sizes, tol):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap = argparse.ArgumentParser(prog="python3 -m sph.cavity_reference", description=__doc__.split("\n")[0])
     ap.add_argument("--re", type=float, default=1.0, help="Reynolds number U L / nu (default 1)")
     ap.add_argument("--n", type=int, default=129, help="grid nodes per side (default 129)")
     ap.add_argument("--tol", type=float, default=1e-8, help="residual tolerance (default 1e-8)")

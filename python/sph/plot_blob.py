@@ -1,6 +1,6 @@
-"""plot_blob.py: the seed's figure S.6 for a sinking-blob run: per snapshot (rows), particles by material and by vertical velocity.
+"""sph.plot_blob: the seed's figure S.6 for a sinking-blob run: per snapshot (rows), particles by material and by vertical velocity.
 
-usage: python3 python/plot_blob.py RUN_DIR [--out FIG.png] [--rows N] [--snapshots I J ...]
+usage: python3 -m sph.plot_blob RUN_DIR [--out FIG.png] [--rows N] [--snapshots I J ...]
 
 Left column: particles coloured by material (blob green, fluid blue, walls red). Right column: fluid and
 blob particles coloured by the vertical velocity v_y (diverging colormap, limits symmetric about 0 for
@@ -9,14 +9,12 @@ down-flow in the blob and the counter-flow around it show. Rows: N snapshots eve
 (default 5), or the given snapshot numbers.
 """
 import argparse
-import glob
 import os
 import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sph_snapshot import read_boundary, read_snapshot  # noqa: E402
+from sph.snapshot import read_boundary, read_snapshot, snapshot_paths
 
 COLOURS = {0: "#1f5fd6", 1: "#1a9e3a", 2: "#d62728"}   # fluid blue, blob green, wall red
 NAMES = {0: "fluid", 1: "blob", 2: "wall"}
@@ -34,13 +32,13 @@ def pick(files, rows, chosen):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap = argparse.ArgumentParser(prog="python3 -m sph.plot_blob", description=__doc__.splitlines()[0])
     ap.add_argument("run_dir")
     ap.add_argument("--out", help="figure path (default RUN_DIR/figure_S6.png)")
     ap.add_argument("--rows", type=int, default=5)
     ap.add_argument("--snapshots", type=int, nargs="+", help="snapshot numbers to show")
     args = ap.parse_args()
-    files = sorted(glob.glob(os.path.join(args.run_dir, "snapshot_*.h5")))
+    files = snapshot_paths(args.run_dir)
     if not files:
         sys.exit(f"{args.run_dir}: no snapshot_*.h5")
     chosen = pick(files, args.rows, args.snapshots)
