@@ -6,6 +6,7 @@
 #   bash benchmarks/decomposition_benchmark.sh [quick]     (quick: the 1e5 cases only)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+export PYTHONPATH="$PWD/python${PYTHONPATH:+:$PYTHONPATH}"   # the package python/sph, installed or not
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 out=output/decomposition_benchmark
 mkdir -p "$out" benchmarks/results
@@ -49,9 +50,8 @@ echo "written $report"
 # The results must not depend on the rank count or the decomposition: compare the final states.
 python3 - "$out" >> "$report" <<'PY'
 import glob, sys
-sys.path.insert(0, "python")
 import numpy as np
-from sph_snapshot import read_snapshot
+from sph.snapshot import read_snapshot
 out = sys.argv[1]
 print("\n| case | compared with its slab 1-rank run | max relative difference |\n|---|---|---|")
 for ref in sorted(glob.glob(out + "/*_slab_np1")):

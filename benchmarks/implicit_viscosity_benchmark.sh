@@ -13,6 +13,7 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
+export PYTHONPATH="$ROOT/python${PYTHONPATH:+:$PYTHONPATH}"   # the package python/sph, installed or not
 RANKS="${1:-2}"
 SPH="${SPH:-build/sph}"
 MPIRUN="${MPIRUN:-mpirun --oversubscribe}"
@@ -31,15 +32,14 @@ for mode in explicit implicit; do
 done
 python3 - "$OUT" "$RANKS" "$RESULTS" <<'PY'
 import glob, os, sys
-sys.path.insert(0, "python")
 import numpy as np
-import sph_snapshot
-from sod_table import read_errors
+from sph.run_summary import read_errors
+from sph.snapshot import read_snapshot
 out, ranks, results = sys.argv[1], sys.argv[2], sys.argv[3]
 rows = {}
 for mode in ("explicit", "implicit"):
     err = read_errors(os.path.join(out, mode, "errors.yaml"))
-    snap = sph_snapshot.read_snapshot(sorted(glob.glob(os.path.join(out, mode, "snapshot_*.h5")))[-1])
+    snap = read_snapshot(sorted(glob.glob(os.path.join(out, mode, "snapshot_*.h5")))[-1])
     speed = float(np.linalg.norm(snap.vel, axis=1).max())
     blob = float(snap.vel[snap.material == 1, 1].mean())
     log = open(out + "." + mode + ".log").read()

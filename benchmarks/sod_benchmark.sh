@@ -16,6 +16,7 @@ set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
+export PYTHONPATH="$ROOT/python${PYTHONPATH:+:$PYTHONPATH}"   # the package python/sph, installed or not
 PARTICLES="${1:-40000}"
 STEPS="${STEPS:-200}"
 SPH="${SPH:-build/sph}"
@@ -63,8 +64,7 @@ done
 mkdir -p "$(dirname "$RESULTS")"
 python3 - "$OUT/np1/errors.yaml" "$OUT/np2/errors.yaml" "$RESULTS" "$PARTICLES" "$STEPS" "$FACTOR" "$H" "$DT" <<'EOF'
 import datetime, os, platform, socket, subprocess, sys
-sys.path.insert(0, "python")
-from sod_table import read_errors
+from sph.run_summary import read_errors
 
 e1, e2 = read_errors(sys.argv[1]), read_errors(sys.argv[2])
 results, target, steps, factor, h, dt = sys.argv[3:9]

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # install_deps.sh: install (idempotently) the Debian packages the solver builds with, and, with
-# --python, the Python packages the figures need. Skips apt-get when everything is present.
+# --python, the Python packages the figures need and this checkout's package python/sph (pip install
+# -e, so python3 -m sph.NAME runs from any directory). Skips what is already installed.
 set -euo pipefail
 packages=(build-essential cmake libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev
           libeigen3-dev libgtest-dev libyaml-cpp-dev python3 python3-pip)
@@ -18,4 +19,10 @@ if [ "${1:-}" = "--python" ]; then
   python3 -c "import numpy, h5py, matplotlib" 2>/dev/null ||
     python3 -m pip install -q numpy h5py matplotlib ||
     python3 -m pip install -q --break-system-packages numpy h5py matplotlib
+  # The package python/sph (python3 -m sph.plot_sod ...), editable: skipped when this checkout's is importable.
+  pkg="$(cd "$(dirname "${BASH_SOURCE[0]}")/../python" && pwd)"
+  (cd / && python3 -c 'import os, sys, sph; sys.exit(os.path.realpath(os.path.dirname(sph.__file__)) != sys.argv[1])' \
+     "$(realpath "$pkg/sph")") 2>/dev/null ||
+    python3 -m pip install -q -e "$pkg" ||
+    python3 -m pip install -q --break-system-packages -e "$pkg"
 fi
