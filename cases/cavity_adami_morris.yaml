@@ -1,5 +1,5 @@
 # Shear-driven cavity, 2D (Liu & Liu 2003, section 4.3; seed figure S.5), Re = 1: the improved scene,
-# which meets the validation targets of python/plot_cavity.py against python/cavity_reference.py.
+# which meets the validation targets of sph.plot_cavity against sph.cavity_reference.
 # Box L = 1e-3 m, lid U = 1e-3 m/s, mu = 1e-3 Pa s, rho = 1000 kg/m^2, 40 x 40 fluid particles at
 # cell centres (dx = 2.5e-5 m, m = rho dx^2), Wendland C2, constant dt = 5e-5 s, as the seed.
 # What differs from the seed (cases/cavity_seed_*.yaml), and why:
@@ -23,12 +23,12 @@
 #  * Lennard-Jones backstop D = 1e-5 m^2/s^2 with r0 = dx (the wall lattice spacing, so no fluid
 #    particle slips between two wall particles): the book's D = 0.01 makes the corner particle rattle
 #    at up to 13 U; D = 1e-5 is the weakest that kept every particle in the box over 3 s.
-# Measured (2 ranks; python/plot_cavity.py, window 0.75-1.5 s): stops at 1.5 s (window-mean change
+# Measured (2 ranks; sph.plot_cavity, window 0.75-1.5 s): stops at 1.5 s (window-mean change
 # 0.019; 86 s wall); centre-line deviation from the reference interpolated like SPH <= 0.025 U (u) and
 # 0.015 U (v), particles next to the centre lines <= 0.032 U off the reference at their positions,
 # vortex centre within 0.033 L (time-mean field: 0.013 L); run on to 3 s the same holds (0.027 U,
 # 0.016 U, centre <= 0.053 L per snapshot, 0.002 L time-mean). No particle leaves the box.
-# python/plot_cavity.py's 'du line' (SPH line against the reference's own line) is 0.05-0.08 U at the
+# sph.plot_cavity's 'du line' (SPH line against the reference's own line) is 0.05-0.08 U at the
 # top sample point, y = 0.99 L: the one-sided Shepard interpolation below the lid.
 scene: cavity_adami_morris
 dimension: 2

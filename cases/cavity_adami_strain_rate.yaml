@@ -24,7 +24,7 @@
 #  * Lennard-Jones backstop D = 1e-5 m^2/s^2 with r0 = dx (the wall lattice spacing, so no fluid
 #    particle slips between two wall particles): the book's D = 0.01 makes the corner particle rattle
 #    at up to 13 U; D = 1e-5 is the weakest that kept every particle in the box over 3 s.
-# Measured (2 ranks, 3 s in 80 s; python/plot_cavity.py --window-from 1, 21 snapshots): like-for-like
+# Measured (2 ranks, 3 s in 80 s; sph.plot_cavity --window-from 1, 21 snapshots): like-for-like
 # centre-line deviation up to 0.091 U (u) / 0.046 U (v), particles next to the centre line up to
 # 0.55 U off (particle-scale noise under the lid: the strain-rate form, a derivative of a derivative,
 # does not see the checkerboard mode; tests/test_physics_terms.cpp), vortex centre within 0.071 L

@@ -2,7 +2,7 @@
 # 40 x 40 fluid particles, 320 virtual particles on the walls, lid at 1e-3 m/s, Re = 1.
 # Morris et al. (1997) laminar viscosity; Lennard-Jones walls with the book's r0 = dx/2.
 # Status: runs (3 s in 86 s on 1 rank) but is not yet validated: against the stream-function
-# reference (python/cavity_reference.py) the centre-line u/U deviates by up to 0.10 U and the flow
+# reference (sph.cavity_reference) the centre-line u/U deviates by up to 0.10 U and the flow
 # keeps changing ~20 % per 0.1 s (see README, 'Shear-driven cavity').
 scene: cavity_morris
 dimension: 2

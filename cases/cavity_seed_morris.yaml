@@ -4,7 +4,7 @@
 # lid U = 1e-3 m/s, mu = 1e-3 Pa s, rho = 1000 kg/m^2, c = 0.01 m/s, Wendland C2 with h = dx,
 # XSPH epsilon = 0.3, Lennard-Jones D = 0.01, n1 = 12, n2 = 4, r0 = dx/2 (the book's code),
 # constant dt = 5e-5 s. Morris et al. (1997) laminar viscosity.
-# Options that work best with these walls (measured against python/cavity_reference.py):
+# Options that work best with these walls (measured against sph.cavity_reference):
 #  * summation density over fluid and virtual particles (continuity density piles the fluid up at the
 #    lid corners without bound: the fixed lid line ends there, rho reaches 3000-5000 in 1 s);
 #  * p = c^2 (rho - rho0) (tait, gamma = 1) with rho0 = the summation density of the initial lattice

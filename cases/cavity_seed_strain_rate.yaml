@@ -5,7 +5,7 @@
 # XSPH epsilon = 0.3, Lennard-Jones D = 0.01, n1 = 12, n2 = 4, r0 = dx/2 (the book's code),
 # constant dt = 5e-5 s. Strain-rate laminar viscosity (Liu & Liu 2003, section 4.2; Flebbe et al. 1994).
 # The options are those of cases/cavity_seed_morris.yaml, which work best with these walls for both
-# viscosity forms (measured against python/cavity_reference.py):
+# viscosity forms (measured against sph.cavity_reference):
 #  * summation density over fluid and virtual particles (continuity density piles the fluid up at the
 #    lid corners without bound: the fixed lid line ends there, rho reaches 3000-5000 in 1 s);
 #  * p = c^2 (rho - rho0) (tait, gamma = 1) with rho0 = the summation density of the initial lattice
