@@ -16,6 +16,14 @@ using namespace sph;
 
 namespace {
 
+/// The equation of state that the scene section `yaml` (materials.N.eos) gives a material of rest
+/// density `restDensity`.
+EquationOfStateModelPtr eosOf(const std::string& yaml, double restDensity) {
+  ParamTree tree = ParamTree::fromString(yaml);
+  const ParamNode root = tree.root();
+  return makeEquationOfState(root, EosContext{root, restDensity});
+}
+
 /// A scene with one material (water-like, viscosity mu) and the Wendland kernel, in 2D.
 SceneConfig waterScene(double mu) {
   SceneConfig s;
@@ -24,12 +32,12 @@ SceneConfig waterScene(double mu) {
   water.name = "water";
   water.restDensity = 1000.0;
   water.viscosity = mu;
-  water.eos.type = EosConfig::Type::Morris;
-  water.eos.soundSpeed = 1.0;
+  water.eos = eosOf("{type: morris, sound_speed: 1.0}", water.restDensity);
   s.materials.push_back(water);
   MaterialConfig blob = water;
   blob.name = "blob";
   blob.restDensity = 1500.0;
+  blob.eos = eosOf("{type: morris, sound_speed: 1.0}", blob.restDensity);
   s.materials.push_back(blob);
   s.kernel = KernelPair{WendlandC2Kernel{}, WendlandC2Kernel{}};
   return s;
@@ -229,9 +237,7 @@ void viscousAccelerations(Particles& p, const NeighbourList& nl, const SceneConf
 
 /// A 16 x 16 lattice whose bottom three rows are wall (boundary) particles, Tait EOS with gamma = 1.
 Particles wallBox(SceneConfig& s, double dx) {
-  s.materials[0].eos.type = EosConfig::Type::Tait;
-  s.materials[0].eos.gamma = 1.0;
-  s.materials[0].eos.soundSpeed = 0.02;
+  s.materials[0].eos = eosOf("{type: tait, gamma: 1.0, sound_speed: 0.02}", s.materials[0].restDensity);
   Particles p = lattice(16, dx, 1000.0, [](const Vec3&) { return Vec3{}; });
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     p.h[i] = 1.3 * dx;
@@ -252,7 +258,7 @@ TEST(WallExtrapolation, WallPressureIsTheShepardMeanOfTheFluidsAndItsDensityFoll
   ctx.refreshHalo = [](std::vector<double>&, int) {};
   eos.compute(ctx);
   const MaterialConfig& m = s.materials[0];
-  const double c2 = m.eos.soundSpeed * m.eos.soundSpeed;
+  const double c2 = m.eos->referenceSoundSpeed() * m.eos->referenceSoundSpeed();
   int walls = 0;
   for (std::size_t w = 0; w < p.nOwned; ++w) {
     if (!p.isBoundary[w]) continue;

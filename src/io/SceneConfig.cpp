@@ -76,21 +76,7 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
     if (cfg.materialIndex(mat.name) >= 0) m.fail("name", "material '" + mat.name + "' is defined twice");
     mat.restDensity = m.nonNegative("rest_density", 0.0);
     mat.viscosity = m.nonNegative("viscosity", 0.0);
-    const ParamNode eos = m.child("eos");
-    const std::string type = eos.choice("type", {"ideal_gas", "morris", "tait"});
-    if (type == "ideal_gas") {
-      mat.eos.type = EosConfig::Type::IdealGas;
-      mat.eos.gamma = eos.get<double>("gamma", 1.4);
-      if (!(mat.eos.gamma > 1.0)) eos.fail("gamma", "must exceed 1 for an ideal gas");
-    } else if (type == "morris") {
-      mat.eos.type = EosConfig::Type::Morris;
-      mat.eos.soundSpeed = eos.positive("sound_speed");
-    } else {
-      mat.eos.type = EosConfig::Type::Tait;
-      mat.eos.soundSpeed = eos.positive("sound_speed");
-      mat.eos.gamma = eos.positive("gamma", 7.0);
-      if (!(mat.restDensity > 0)) m.fail("rest_density", "must be positive for the Tait equation of state");
-    }
+    mat.eos = makeEquationOfState(m.child("eos"), EosContext{m, mat.restDensity});
     cfg.materials.push_back(mat);
   }
 
@@ -182,7 +168,8 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
       if (!(left[0] > 0 && left[2] > 0)) r.fail("left", "density and pressure must be positive");
       if (!(right[0] > 0 && right[2] > 0)) r.fail("right", "density and pressure must be positive");
       cfg.riemann.x0 = r.get<double>("x0", 0.0);
-      cfg.riemann.gamma = r.get<double>("gamma", cfg.materials.front().eos.gamma);
+      const double firstGamma = cfg.materials.front().eos->gamma();  // 0: the model has none
+      cfg.riemann.gamma = r.get<double>("gamma", firstGamma > 0 ? firstGamma : 1.4);
       if (!(cfg.riemann.gamma > 1.0)) r.fail("gamma", "must exceed 1 for the exact ideal-gas solution");
       const auto window = r.vector("window", 2, {-0.35, 0.35});
       if (!(window[1] > window[0])) r.fail("window", "must be [min, max] with max > min");

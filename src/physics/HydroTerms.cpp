@@ -31,7 +31,7 @@ void ContinuityDensity::compute(PhysicsContext& ctx) {
       }
       if (diffusion_ > 0.0) {
         // delta-SPH diffusion (Molteni & Colagrossi 2009, eq. 9): (x_ji . grad_i W_ij) / r^2 = -G_ij.
-        const double c0 = materials[static_cast<std::size_t>(p.material[i])].eos.soundSpeed;
+        const double c0 = materials[static_cast<std::size_t>(p.material[i])].eos->referenceSoundSpeed();
         double diffusive = 0.0;
         for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
           const std::uint32_t j = nl.index[k];
@@ -47,48 +47,22 @@ void ContinuityDensity::compute(PhysicsContext& ctx) {
 }
 
 void EquationOfState::compute(PhysicsContext& ctx) {
+  // One call of the material's model per run of consecutive particles of that material (the
+  // models are in src/eos/, their equations cited there); the background pressure is added to
+  // barotropic pressures only.
   Particles& p = ctx.fluid;
   const auto& materials = ctx.scene.materials;
-  for (std::size_t i = 0; i < p.nOwned; ++i) {
-    const MaterialConfig& material = materials[static_cast<std::size_t>(p.material[i])];
-    const EosConfig& eos = material.eos;
-    switch (eos.type) {
-      case EosConfig::Type::IdealGas: {  // p = (gamma - 1) rho e, c^2 = gamma p / rho (seed Eq. S.1)
-        const double pressure = (eos.gamma - 1.0) * p.rho[i] * p.uPred[i];
-        p.pressure[i] = pressure;
-        p.soundSpeed[i] = std::sqrt(std::max(eos.gamma * pressure / p.rho[i], 0.0));
-        break;
-      }
-      case EosConfig::Type::Morris:  // p = c^2 rho (Morris et al. 1997, J. Comput. Phys. 136:214; seed Eq. S.5)
-        p.pressure[i] = eos.soundSpeed * eos.soundSpeed * p.rho[i] + background_;
-        p.soundSpeed[i] = eos.soundSpeed;
-        break;
-      case EosConfig::Type::Tait: {  // p = B ((rho/rho0)^gamma - 1), B = rho0 c^2 / gamma (Monaghan 1994, JCP 110:399)
-        const double b = material.restDensity * eos.soundSpeed * eos.soundSpeed / eos.gamma;
-        const double ratio = p.rho[i] / material.restDensity;
-        p.pressure[i] = b * (std::pow(ratio, eos.gamma) - 1.0) + background_;
-        p.soundSpeed[i] = eos.soundSpeed * std::pow(ratio, 0.5 * (eos.gamma - 1.0));
-        break;
-      }
-    }
+  for (std::size_t begin = 0, end = 0; begin < p.nOwned; begin = end) {
+    const std::int32_t m = p.material[begin];
+    for (end = begin + 1; end < p.nOwned && p.material[end] == m;) ++end;
+    const EquationOfStateModel& eos = *materials[static_cast<std::size_t>(m)].eos;
+    eos.compute(p.rho.data() + begin, p.uPred.data() + begin, p.pressure.data() + begin, p.soundSpeed.data() + begin,
+                end - begin);
+    if (eos.barotropic())
+      for (std::size_t i = begin; i < end; ++i) p.pressure[i] += background_;
   }
   if (extrapolateBoundary_) extrapolateToBoundary(ctx);
 }
-
-namespace {
-
-/// The density at which `material` has pressure `pressure` (the inverse equation of state; Adami et
-/// al. 2012, eq. 28). Tait densities are kept positive for pressures below -B.
-double densityOfPressure(const MaterialConfig& material, double pressure) {
-  const EosConfig& eos = material.eos;
-  const double c2 = eos.soundSpeed * eos.soundSpeed;
-  if (eos.type == EosConfig::Type::Morris) return std::max(pressure / c2, 1e-6 * std::max(material.restDensity, 1.0));
-  // Tait (ideal gas is refused when the term is built)
-  const double b = material.restDensity * c2 / eos.gamma;
-  return material.restDensity * std::pow(std::max(pressure / b + 1.0, 1e-6), 1.0 / eos.gamma);
-}
-
-}  // namespace
 
 void EquationOfState::extrapolateToBoundary(PhysicsContext& ctx) const {
   Particles& p = ctx.fluid;
@@ -105,11 +79,11 @@ void EquationOfState::extrapolateToBoundary(PhysicsContext& ctx) const {
       weight += nl.W[k];
     }
     if (!(weight > 0.0)) continue;  // no fluid in reach: the particle keeps the state of its own density
-    const MaterialConfig& material = materials[static_cast<std::size_t>(p.material[i])];
+    // barotropic models only (the others are refused when the term is built)
+    const EquationOfStateModel& eos = *materials[static_cast<std::size_t>(p.material[i])].eos;
     p.pressure[i] = sum / weight;  // Adami et al. 2012, eq. 27 (no body force)
-    p.rho[i] = densityOfPressure(material, p.pressure[i] - background_);
-    if (material.eos.type == EosConfig::Type::Tait)
-      p.soundSpeed[i] = material.eos.soundSpeed * std::pow(p.rho[i] / material.restDensity, 0.5 * (material.eos.gamma - 1.0));
+    p.rho[i] = eos.densityOfPressure(p.pressure[i] - background_);  // their eq. 28
+    p.soundSpeed[i] = eos.soundSpeed(p.rho[i], p.uPred[i]);
   }
 }
 

@@ -47,7 +47,7 @@ const std::map<std::string, Factory>& factories() {
          const double delta = p.nonNegative("diffusion", 0.0);
          if (delta > 0)
            for (const auto& m : scene.materials)
-             if (!(m.eos.soundSpeed > 0))
+             if (!(m.eos->referenceSoundSpeed() > 0))
                p.fail("diffusion", "needs a material sound speed (morris or tait equation of state; material '" +
                                        m.name + "' has none)");
          return std::make_unique<ContinuityDensity>(delta);
@@ -57,7 +57,7 @@ const std::map<std::string, Factory>& factories() {
          const bool extrapolate = p.choice("boundary_pressure", "eos", {"eos", "extrapolated"}) == "extrapolated";
          const double background = p.get<double>("background_pressure", 0.0);
          for (const auto& m : scene.materials) {
-           if (m.eos.type != EosConfig::Type::IdealGas) continue;
+           if (m.eos->barotropic()) continue;
            if (extrapolate)
              p.fail("boundary_pressure", "'extrapolated' needs the morris or tait equation of state (material '" +
                                              m.name + "' is an ideal gas)");

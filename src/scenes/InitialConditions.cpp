@@ -148,9 +148,9 @@ InitialParticles buildLattices(const ParamNode& section, const SceneConfig& scen
     double energy = 0.0;
     if (lat.has("pressure") && lat.has("internal_energy"))
       lat.fail("pressure", "give either pressure or internal_energy, not both");
-    const auto& eos = scene.materials[static_cast<std::size_t>(mat)].eos;
-    if (eos.type == EosConfig::Type::IdealGas) {
-      if (lat.has("pressure")) energy = lat.positive("pressure") / ((eos.gamma - 1.0) * density);
+    const EquationOfStateModel& eos = *scene.materials[static_cast<std::size_t>(mat)].eos;
+    if (eos.usesInternalEnergy()) {
+      if (lat.has("pressure")) energy = eos.internalEnergyOfPressure(density, lat.positive("pressure"));
       else energy = lat.positive("internal_energy");
     } else {
       // Barotropic materials (Morris, Tait): pressure follows from density; e is carried passively.

@@ -8,21 +8,15 @@
 
 #include "sph/core/Units.hpp"
 #include "sph/core/Vec3.hpp"
+#include "sph/eos/Eos.hpp"
 #include "sph/io/Params.hpp"
 #include "sph/kernels/Kernels.hpp"
 
 namespace sph {
 
-/// Equation of state of a material.
-struct EosConfig {
-  enum class Type { IdealGas, Morris, Tait } type = Type::IdealGas;
-  double gamma = 1.4;       ///< ideal gas: ratio of specific heats; Tait: the exponent (7 for water)
-  double soundSpeed = 0.0;  ///< Morris and Tait: the (artificial) sound speed c [length/time]
-};
-
 struct MaterialConfig {
   std::string name;
-  EosConfig eos;
+  EquationOfStateModelPtr eos;  ///< the material's equation of state (include/sph/eos/Eos.hpp)
   double restDensity = 0.0;  ///< rest density rho_0 [mass/length^d] (Tait EOS, boundary particles, buoyancy)
   double viscosity = 0.0;    ///< dynamic viscosity mu [pressure x time]
 };
