@@ -103,7 +103,9 @@ TEST(TaitEos, PressureAndSoundSpeedFollowTheTaitLawAndTheInverseRecoversIt) {
       EXPECT_NEAR(eos->pressure(rho, 0.0), p, 1e-12 * (std::fabs(p) + b));
       const double cs = c * std::pow(rho / rho0, 0.5 * (gamma - 1.0));  // c^2 = dp/drho
       EXPECT_NEAR(eos->soundSpeed(rho, 0.0), cs, 1e-14 * cs);
-      if (rho > 1e-3 * rho0) EXPECT_NEAR(eos->densityOfPressure(eos->pressure(rho, 0.0)), rho, 1e-12 * rho);
+      if (rho > 1e-3 * rho0) {
+        EXPECT_NEAR(eos->densityOfPressure(eos->pressure(rho, 0.0)), rho, 1e-12 * rho) << "rho = " << rho;
+      }
     }
     EXPECT_GT(eos->densityOfPressure(-2.0 * b), 0.0);  // below -B: kept positive
   }

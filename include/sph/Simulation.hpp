@@ -1,6 +1,7 @@
-// Simulation: one run of a scene on a communicator: set-up (scene, particles, decomposition,
-// physics terms), the kick-drift-kick loop with time-step control, snapshots, progress output,
-// the final errors against an exact solution, and the run summary.
+// Simulation: one run of a scene on a communicator: set-up (scene, declared state, particles,
+// decomposition, physics terms), the step (integrator, exchange, derivatives, step limits), the run
+// loop with its snapshots, progress output and summary, and restarts. The integrator lives in
+// src/time/, the analyses (steady state, errors against exact solutions) in src/analysis/.
 #pragma once
 #include <mpi.h>
 
@@ -10,6 +11,8 @@
 #include <vector>
 
 #include "sph/analysis/ExactRiemann.hpp"
+#include "sph/analysis/SteadyState.hpp"
+#include "sph/core/GatheredParticles.hpp"
 #include "sph/core/Particles.hpp"
 #include "sph/io/Params.hpp"
 #include "sph/io/SceneConfig.hpp"
@@ -17,6 +20,7 @@
 #include "sph/parallel/Decomposition.hpp"
 #include "sph/parallel/Exchange.hpp"
 #include "sph/physics/PhysicsTerm.hpp"
+#include "sph/time/KickDriftKick.hpp"
 
 namespace sph {
 
@@ -30,7 +34,7 @@ struct RunOptions {
   std::string outputDirectory;  ///< overrides output.directory when not empty
   bool writeOutput = true;      ///< snapshots, used parameters and error files
   bool quiet = false;           ///< no progress lines
-  std::string restartFrom;      ///< a snapshot file, or a directory (its newest complete snapshot)
+  std::string restartFrom{};    ///< a snapshot file, or a directory (its newest complete snapshot)
   double wallClockLimit = 0.0;  ///< seconds of wall time after which a checkpoint is written and the run stops (0: none)
 };
 
@@ -58,13 +62,6 @@ struct RunSummary {
   double steadyChange = 0.0;   ///< relative change of the velocity field over the last window
   bool hasErrors = false;
   L1Errors errors{};
-};
-
-/// The fluid particles gathered on rank 0, sorted by id (for tests, errors and figures).
-struct GatheredParticles {
-  std::vector<std::uint64_t> id;
-  std::vector<Vec3> pos, vel;
-  std::vector<double> mass, rho, pressure, u, h;
 };
 
 class Simulation {
@@ -103,8 +100,7 @@ class Simulation {
   ParticleExchange exchange_;
   NeighbourList neighbours_;
   std::vector<std::unique_ptr<PhysicsTerm>> terms_;
-  bool evolveEnergy_ = false;
-  bool evolveDensity_ = false;  ///< continuity density: rho is integrated
+  KickDriftKick integrator_;
   double gradientLength_ = 1.0;
   ParticleCensus census_;
   double time_ = 0.0, dt_ = 0.0;
@@ -117,10 +113,11 @@ class Simulation {
   bool steadyReached_ = false;
   bool restarted_ = false;
   double steadyChange_ = 1.0;
-  std::vector<double> steadyReference_;  ///< the last cell-averaged velocity field, or window mean (3 per cell)
-  std::vector<double> steadyWindowSum_;  ///< sum of the sampled fields in the current window (sample_every > 0)
-  long steadyWindowSamples_ = 0;
+  SteadyStateDetector steady_;
 
+  /// Build the terms of the scene's `physics` section, sorted by stage, plus the hooks the scene's
+  /// settings imply (variable smoothing lengths), and collect their state declarations.
+  std::shared_ptr<const StateLayout> buildTerms(ParamNode root);
   void buildParticles(ParamNode root);
   /// The scene's decomposition for these positions and work weights (the same on every rank).
   std::unique_ptr<Decomposition> makeDecomposition(const std::vector<Vec3>& positions,
@@ -143,23 +140,25 @@ class Simulation {
   PhysicsContext physicsContext();
   /// Half a step of every term integrated implicitly (after each half kick; collective).
   void implicitHalfStep(double halfStep);
-  bool hasImplicitTerms_ = false;
-  void updateSmoothingLengths();
   TimeStepVote collectLimit();
   double chooseDt();
   void checkFinite() const;
-  /// The fluid velocity field: the mass-weighted mean velocity V_c on a grid of cells over the domain
-  /// (3 per cell; collective).
-  std::vector<double> cellVelocityField() const;
-  /// Adds the current field to the window sum (steady_state.sample_every > 0; collective).
-  void sampleVelocityField();
-  /// Relative change of the velocity field since the last call, sqrt(sum_c |V_c - V_c,ref|^2 /
-  /// sum_c |V_c|^2), V_c the current field or, with sample_every > 0, the mean of the samples of the
-  /// window just ended (which then restarts); the reference becomes V_c.
-  double velocityChange();
   void writeSnapshotNow();
   void writeTextFile(const std::string& name, const std::string& text) const;
   void printProgress(double wallStart, long firstStep) const;
+  // The run loop (RunLoop.cpp), in the order a run calls them.
+  void openOutputs();
+  void printStart() const;
+  /// step() with the failure handling: the last good state (or the state at a refused fixed step) is written.
+  void stepOrWriteLastGoodState();
+  /// A signal or the wall-clock limit: checkpoint; true when the run must stop here.
+  bool checkpointIfStopRequested(double wallStart);
+  /// Steady-state sampling and checks due at this step; true when the flow is steady.
+  bool steadyStateReached();
+  /// Whether a snapshot is due at this step (advances the next output time).
+  bool snapshotDue();
+  RunSummary finishRun(double wallStart, long firstStep);
+  void printSummary(const RunSummary& summary) const;
   void writeErrors(const RunSummary& summary) const;
   /// Append this step's global diagnostics (max speed, kinetic energy, step limit) to timeseries.csv.
   void recordTimeSeries();

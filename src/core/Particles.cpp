@@ -1,32 +1,63 @@
-// Particles: resizing and copying of the structure-of-arrays particle storage.
+// Particles: resizing and copying of the structure-of-arrays particle storage, field by field over
+// the allocated columns of its layout.
 #include "sph/core/Particles.hpp"
 
+#include <type_traits>
+
 namespace sph {
+namespace {
+
+/// Elements of a column per particle: one Vec3 or scalar for core fields, `components` doubles for extras.
+template <class T>
+std::size_t elementsPerParticle(const FieldSpec& spec) {
+  return std::is_same_v<T, Vec3> ? 1 : static_cast<std::size_t>(spec.components);
+}
+
+}  // namespace
 
 void Particles::resize(std::size_t n) {
-  id.resize(n); pos.resize(n); vel.resize(n); velPred.resize(n); mass.resize(n); rho.resize(n);
-  pressure.resize(n); soundSpeed.resize(n); u.resize(n); uPred.resize(n); h.resize(n);
-  accel.resize(n); dudt.resize(n); drhodt.resize(n); rhoHalf.resize(n); xsphVel.resize(n); material.resize(n);
-  isBoundary.resize(n);
+  if (extra.size() != layout_->extras.size()) extra.resize(layout_->extras.size());
+  forEachColumn(*this, [n](const FieldSpec& spec, auto& column) {
+    using T = typename std::decay_t<decltype(column)>::value_type;
+    column.resize(n * elementsPerParticle<T>(spec));
+  });
   if (nOwned > n) nOwned = n;
 }
 
 void Particles::appendFrom(const Particles& src, std::size_t i) {
-  id.push_back(src.id[i]); pos.push_back(src.pos[i]); vel.push_back(src.vel[i]);
-  velPred.push_back(src.velPred[i]); mass.push_back(src.mass[i]); rho.push_back(src.rho[i]);
-  pressure.push_back(src.pressure[i]); soundSpeed.push_back(src.soundSpeed[i]);
-  u.push_back(src.u[i]); uPred.push_back(src.uPred[i]); h.push_back(src.h[i]);
-  accel.push_back(src.accel[i]); dudt.push_back(src.dudt[i]); drhodt.push_back(src.drhodt[i]);
-  rhoHalf.push_back(src.rhoHalf[i]); xsphVel.push_back(src.xsphVel[i]);
-  material.push_back(src.material[i]); isBoundary.push_back(src.isBoundary[i]);
+  if (extra.size() != layout_->extras.size()) extra.resize(layout_->extras.size());
+  const std::size_t at = size();
+  resize(at + 1);
+  const bool sameLayout = layout_ == src.layout_;
+  for (int k = 0; k < kFieldCount; ++k) {
+    const Field f = static_cast<Field>(k);
+    if (!has(f) || !src.has(f)) continue;
+    visitCoreField(*this, f, [&](auto& column) {
+      using Column = std::decay_t<decltype(column)>;
+      const Column* from = nullptr;
+      visitCoreField(src, f, [&](const auto& other) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(other)>, Column>) from = &other;
+      });
+      if (from && i < from->size()) column[at] = (*from)[i];
+    });
+  }
+  const auto& extras = layout_->extras;
+  for (std::size_t e = 0; e < extras.size(); ++e) {
+    const int s = sameLayout ? static_cast<int>(e) : src.layout().extraIndex(extras[e].name);
+    if (s < 0) continue;
+    const std::size_t c = static_cast<std::size_t>(extras[e].components);
+    const std::vector<double>& from = src.extra[static_cast<std::size_t>(s)];
+    if ((i + 1) * c > from.size()) continue;
+    for (std::size_t a = 0; a < c; ++a) extra[e][at * c + a] = from[i * c + a];
+  }
 }
 
 void Particles::copyWithin(std::size_t from, std::size_t to) {
-  id[to] = id[from]; pos[to] = pos[from]; vel[to] = vel[from]; velPred[to] = velPred[from];
-  mass[to] = mass[from]; rho[to] = rho[from]; pressure[to] = pressure[from];
-  soundSpeed[to] = soundSpeed[from]; u[to] = u[from]; uPred[to] = uPred[from]; h[to] = h[from];
-  accel[to] = accel[from]; dudt[to] = dudt[from]; drhodt[to] = drhodt[from]; rhoHalf[to] = rhoHalf[from]; xsphVel[to] = xsphVel[from];
-  material[to] = material[from]; isBoundary[to] = isBoundary[from];
+  forEachColumn(*this, [from, to](const FieldSpec& spec, auto& column) {
+    using T = typename std::decay_t<decltype(column)>::value_type;
+    const std::size_t c = elementsPerParticle<T>(spec);
+    for (std::size_t a = 0; a < c; ++a) column[to * c + a] = column[from * c + a];
+  });
 }
 
 }  // namespace sph

@@ -1,4 +1,5 @@
-// Simulation: set-up of a run from its scene and the kick-drift-kick time loop.
+// Simulation: set-up of a run from its scene (terms, declared state, particles, decomposition)
+// and one step: integrator halves, migration, neighbours, derivatives, step limits, checks.
 #include "sph/Simulation.hpp"
 
 #include <algorithm>
@@ -6,38 +7,23 @@
 #include <cstdio>
 #include <sstream>
 
+#include "sph/physics/SmoothingLength.hpp"
 #include "sph/scenes/InitialConditions.hpp"
 
 namespace sph {
 
 Simulation::Simulation(MPI_Comm comm, ParamTree& params, RunOptions options)
-    : comm_(comm), options_(std::move(options)), exchange_(comm) {
+    : comm_(comm), options_(std::move(options)), exchange_(comm), steady_(comm, scene_) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &ranks_);
   ParamNode root = params.root();
   scene_ = parseSceneConfig(root, params.source());
   if (!options_.outputDirectory.empty()) scene_.output.directory = options_.outputDirectory;
-
-  // Physics terms: `physics` is a map from term name to its parameters.
-  const ParamNode physics = root.child("physics");
-  if (physics.keys().empty())
-    root.fail("physics", "must be a map from physics term to its parameters, e.g. {summation_density: {}}");
-  for (const auto& name : physics.keys()) {
-    try {
-      terms_.push_back(makePhysicsTerm(name, physics.section(name), scene_));
-    } catch (const std::invalid_argument& e) {
-      physics.fail(name, e.what());
-    }
-    if (name == "energy_equation") evolveEnergy_ = true;
-    if (name == "continuity_density") evolveDensity_ = true;
-    if (terms_.back()->integratesImplicitly()) hasImplicitTerms_ = true;
-  }
-  if (evolveDensity_ && physics.has("summation_density"))
-    physics.fail("continuity_density", "choose one of summation_density and continuity_density");
-  // Stages run in order Density, EquationOfState, Force; keep the scene's order within a stage.
-  std::stable_sort(terms_.begin(), terms_.end(),
-                   [](const auto& a, const auto& b) { return a->stage() < b->stage(); });
   gradientLength_ = kernelGradientLength(scene_.kernel.gradient, scene_.dimension);
+  fluid_ = Particles(buildTerms(root));
+  bool implicit = false;
+  for (const auto& term : terms_) implicit = implicit || term->integratesImplicitly();
+  if (implicit) integrator_ = KickDriftKick([this](double halfStep) { implicitHalfStep(halfStep); });
 
   buildParticles(root);
   params.checkAllUsed();
@@ -48,10 +34,6 @@ Simulation::Simulation(MPI_Comm comm, ParamTree& params, RunOptions options)
     box.periodic[a] = scene_.periodic[a];
     box.reflective[a] = scene_.reflective[a];
   }
-  if ((scene_.reflective[0] || scene_.reflective[1] || scene_.reflective[2]) && physics.has("laminar_viscosity") &&
-      physics.section("laminar_viscosity").get<std::string>("formulation", "morris") == "strain_rate")
-    physics.fail("laminar_viscosity", "the strain_rate formulation is not supported with reflective domain edges "
-                                      "(its tensor is not mirrored into the images); use morris");
   exchange_.setPeriodicBox(box);
   usedParametersYaml_ = params.usedAsYaml();
 
@@ -77,6 +59,37 @@ Simulation::Simulation(MPI_Comm comm, ParamTree& params, RunOptions options)
 
 Simulation::~Simulation() = default;
 
+std::shared_ptr<const StateLayout> Simulation::buildTerms(ParamNode root) {
+  // Physics terms: `physics` is a map from term name to its parameters.
+  const ParamNode physics = root.child("physics");
+  if (physics.keys().empty())
+    root.fail("physics", "must be a map from physics term to its parameters, e.g. {summation_density: {}}");
+  for (const auto& name : physics.keys()) {
+    try {
+      terms_.push_back(makePhysicsTerm(name, physics.section(name), scene_));
+    } catch (const std::invalid_argument& e) {
+      physics.fail(name, e.what());
+    }
+  }
+  if (scene_.smoothing.mode == SmoothingLengthConfig::Mode::Variable)
+    terms_.push_back(std::make_unique<VariableSmoothingLength>(scene_.smoothing.eta));
+  // Stages run in order Density, EquationOfState, Force, Update; keep the scene's order within a stage.
+  std::stable_sort(terms_.begin(), terms_.end(),
+                   [](const auto& a, const auto& b) { return a->stage() < b->stage(); });
+  StateDeclaration state;
+  for (auto& term : terms_) {
+    state.beginTerm(term->name());
+    try {
+      term->declareState(state, scene_);
+    } catch (const std::invalid_argument& e) {
+      if (physics.has(term->name())) physics.fail(term->name(), e.what());
+      throw SceneError(e.what());
+    }
+  }
+  if (scene_.riemann.enabled) state.uses(Field::InternalEnergy);  // the analysis compares e with the exact solution
+  return state.layout();
+}
+
 void Simulation::buildParticles(ParamNode root) {
   // Every rank builds the same initial particles; each keeps those its slab owns.
   const InitialParticles all = buildInitialConditions(root.child("initial_conditions"), scene_);
@@ -91,7 +104,9 @@ void Simulation::buildParticles(ParamNode root) {
     fluid_.vel[i] = fluid_.velPred[i] = all.vel[k];
     fluid_.mass[i] = all.mass[k];
     fluid_.rho[i] = all.rho[k];
-    fluid_.u[i] = fluid_.uPred[i] = all.u[k];
+    if (fluid_.has(Field::InternalEnergy)) fluid_.u[i] = all.u[k];
+    if (fluid_.has(Field::PredictedInternalEnergy)) fluid_.uPred[i] = all.u[k];
+    if (fluid_.has(Field::HalfStepDensity)) fluid_.rhoHalf[i] = all.rho[k];
     fluid_.material[i] = all.material[k];
     fluid_.isBoundary[i] = all.isBoundary[k];
     if (scene_.smoothing.mode == SmoothingLengthConfig::Mode::Constant || scene_.smoothing.value > 0)
@@ -154,7 +169,7 @@ void Simulation::rebalanceIfNeeded() {
   exchange_.migrate(fluid_, *decomposition_);
   exchange_.checkCensus(fluid_, census_, "rebalancing", step_);
   // the implicit half step at the start of the next step works on the current neighbour lists
-  if (hasImplicitTerms_) buildImplicitNeighbours();
+  if (integrator_.hasImplicitTerms()) buildImplicitNeighbours();
   ++rebalances_;
   if (rank_ == 0 && !options_.quiet)
     std::printf("rebalanced at step %ld (work imbalance %.3f > %.3f): %s\n", step_, lastImbalance_,
@@ -191,22 +206,22 @@ void Simulation::computeDerivatives() {
 
   PhysicsContext ctx = physicsContext();
   bool thermoSent = false;
+  const bool energyRate = fluid_.has(Field::InternalEnergyRate);
   for (std::size_t i = 0; i < fluid_.nOwned; ++i) {
     fluid_.accel[i] = Vec3{};
-    fluid_.dudt[i] = 0.0;
+    if (energyRate) fluid_.dudt[i] = 0.0;
   }
   for (auto& term : terms_) {
-    if (term->stage() == PhysicsTerm::Stage::Force && !thermoSent) {
+    if (term->stage() >= PhysicsTerm::Stage::Force && !thermoSent) {
       exchange_.updateHalo(fluid_, HaloFields::Thermo);
       thermoSent = true;
     }
     term->compute(ctx);
   }
-  if (scene_.smoothing.mode == SmoothingLengthConfig::Mode::Variable) updateSmoothingLengths();
 }
 
 PhysicsContext Simulation::physicsContext() {
-  return PhysicsContext{fluid_, neighbours_, scene_, evolveEnergy_, gradientLength_,
+  return PhysicsContext{fluid_, neighbours_, scene_, gradientLength_,
                         [this](std::vector<double>& values, int components) {
                           exchange_.updateHaloField(fluid_, values, components);
                         },
@@ -218,7 +233,6 @@ PhysicsContext Simulation::physicsContext() {
 }
 
 void Simulation::implicitHalfStep(double halfStep) {
-  if (!hasImplicitTerms_) return;
   for (auto& term : terms_)
     if (term->integratesImplicitly()) {
       PhysicsContext ctx = physicsContext();
@@ -226,16 +240,8 @@ void Simulation::implicitHalfStep(double halfStep) {
     }
 }
 
-void Simulation::updateSmoothingLengths() {
-  // h_i = eta (m_i / rho_i)^(1/d) from this step's density, used from the next step on
-  // (Monaghan 2005, Rep. Prog. Phys. 68:1703, eq. 2.19; lagged by one step, not iterated).
-  const double invD = 1.0 / scene_.dimension;
-  for (std::size_t i = 0; i < fluid_.nOwned; ++i)
-    if (!fluid_.isBoundary[i]) fluid_.h[i] = scene_.smoothing.eta * std::pow(fluid_.mass[i] / fluid_.rho[i], invD);
-}
-
 TimeStepVote Simulation::collectLimit() {
-  PhysicsContext ctx{fluid_, neighbours_, scene_, evolveEnergy_, gradientLength_};
+  const PhysicsContext ctx = physicsContext();
   TimeStepVote local;
   for (const auto& term : terms_) term->voteTimeStep(ctx, local);
   struct { double dt; int rank; } mine{local.dt, rank_}, best{};
@@ -278,46 +284,11 @@ void Simulation::step() {
         << " (limit set by " << limit_.limit << ")";
     throw CollectiveError(msg.str());
   }
-  const double half = 0.5 * dt_;
-  const std::size_t n = fluid_.nOwned;
-
-  // Kick-drift-kick leap-frog (velocity Verlet; e.g. Springel 2005, MNRAS 364:1105, eq. 21-23).
-  // Terms integrated implicitly (viscosity by backward Euler) take a half step after each half kick
-  // (symmetric splitting), so the drift and the predicted velocity see the damped velocity: at a
-  // steady state the two half steps then return it unchanged.
-  for (std::size_t i = 0; i < n; ++i)
-    if (!fluid_.isBoundary[i]) fluid_.vel[i] += half * fluid_.accel[i];  // boundary particles keep the wall's
-  implicitHalfStep(half);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (fluid_.isBoundary[i]) continue;  // boundary particles are never moved; their velocity is the wall's
-    const Vec3 vHalf = fluid_.vel[i];
-    fluid_.pos[i] += dt_ * (vHalf + fluid_.xsphVel[i]);
-    // velocity predicted to t + dt for the forces (implicit terms: the damped half-step velocity)
-    fluid_.velPred[i] = hasImplicitTerms_ ? vHalf : vHalf + half * fluid_.accel[i];
-    if (evolveEnergy_) {
-      const double uHalf = fluid_.u[i] + half * fluid_.dudt[i];
-      fluid_.u[i] = uHalf;
-      fluid_.uPred[i] = uHalf + half * fluid_.dudt[i];
-    }
-    if (evolveDensity_) {  // rho is predicted to t + dt for the EOS and forces, as e is
-      fluid_.rhoHalf[i] = fluid_.rho[i] + half * fluid_.drhodt[i];
-      fluid_.rho[i] = fluid_.rhoHalf[i] + half * fluid_.drhodt[i];
-    }
-  }
+  integrator_.beginStep(fluid_, dt_);
   exchange_.migrate(fluid_, *decomposition_);
   exchange_.checkCensus(fluid_, census_, "migration", step_ + 1);
   computeDerivatives();
-  for (std::size_t i = 0; i < fluid_.nOwned; ++i) {
-    if (fluid_.isBoundary[i]) continue;
-    fluid_.vel[i] += half * fluid_.accel[i];
-    fluid_.velPred[i] = fluid_.vel[i];
-    if (evolveEnergy_) {
-      fluid_.u[i] += half * fluid_.dudt[i];
-      fluid_.uPred[i] = fluid_.u[i];
-    }
-    if (evolveDensity_) fluid_.rho[i] = fluid_.rhoHalf[i] + half * fluid_.drhodt[i];
-  }
-  implicitHalfStep(half);
+  integrator_.endStep(fluid_, dt_);
   time_ += dt_;
   if (std::fabs(time_ - scene_.time.end) <= 1e-12 * scene_.time.end) time_ = scene_.time.end;
   ++step_;
@@ -341,19 +312,22 @@ void Simulation::step() {
 
 void Simulation::checkFinite() const {
   std::string problem;
+  const bool hasEnergy = fluid_.has(Field::InternalEnergy), hasEnergyRate = fluid_.has(Field::InternalEnergyRate);
   for (std::size_t i = 0; i < fluid_.nOwned && problem.empty(); ++i) {
     const bool finite = std::isfinite(fluid_.pos[i].x + fluid_.pos[i].y + fluid_.pos[i].z) &&
                         std::isfinite(fluid_.vel[i].x + fluid_.vel[i].y + fluid_.vel[i].z) &&
-                        std::isfinite(fluid_.rho[i]) && std::isfinite(fluid_.u[i]) &&
+                        std::isfinite(fluid_.rho[i]) && (!hasEnergy || std::isfinite(fluid_.u[i])) &&
                         std::isfinite(fluid_.pressure[i]);
     if (!finite) problem = "a non-finite position, velocity, density, energy or pressure";
     else if (!(fluid_.rho[i] > 0)) problem = "a non-positive density";
-    else if (evolveEnergy_ && fluid_.u[i] < 0) problem = "a negative internal energy";
+    else if (hasEnergy && fluid_.u[i] < 0) problem = "a negative internal energy";
     if (!problem.empty()) {
       std::ostringstream where;
       where << " on particle id " << fluid_.id[i] << " (rank " << rank_ << ") at x = (" << fluid_.pos[i].x << ", "
             << fluid_.pos[i].y << ", " << fluid_.pos[i].z << ") " << scene_.units.length << ": rho = " << fluid_.rho[i]
-            << ", e = " << fluid_.u[i] << ", de/dt = " << fluid_.dudt[i] << ", p = " << fluid_.pressure[i];
+            << ", p = " << fluid_.pressure[i];
+      if (hasEnergy) where << ", e = " << fluid_.u[i];
+      if (hasEnergyRate) where << ", de/dt = " << fluid_.dudt[i];
       problem += where.str();
     }
   }

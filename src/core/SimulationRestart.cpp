@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "sph/Simulation.hpp"
 #include "sph/io/Snapshot.hpp"
@@ -62,13 +63,14 @@ void Simulation::restart(const std::string& requested) {
   }
   SnapshotContents snap;
   try {
-    snap = readSnapshot(comm_, path);
+    snap = readSnapshot(comm_, path, fluid_.layoutPtr(), true);  // every field this scene needs to continue
   } catch (const std::runtime_error& e) {
     throw SceneError(std::string("--restart: ") + e.what());
   }
   const SnapshotHeader& h = snap.header;
   // The snapshot must hold exactly the particles the scene builds (same count, same ids).
-  Particles all;
+  const std::shared_ptr<const StateLayout> layout = fluid_.layoutPtr();
+  Particles all(layout);
   for (std::size_t i = 0; i < snap.fluid.size(); ++i) all.appendFrom(snap.fluid, i);
   for (std::size_t i = 0; i < snap.boundary.size(); ++i) {
     all.appendFrom(snap.boundary, i);
@@ -87,13 +89,22 @@ void Simulation::restart(const std::string& requested) {
   }
   // Decompose the restart state afresh (any rank count) and keep the owned particles.
   decomposition_ = makeDecomposition(all.pos, std::vector<double>(all.size(), 1.0));
-  fluid_ = Particles{};
+  fluid_ = Particles(layout);
   for (std::size_t k = 0; k < all.size(); ++k)
     if (decomposition_->owner(all.pos[k]) == rank_) fluid_.appendFrom(all, k);
   fluid_.nOwned = fluid_.size();
-  for (std::size_t i = 0; i < fluid_.nOwned; ++i) {
-    fluid_.velPred[i] = fluid_.vel[i];
-    fluid_.uPred[i] = fluid_.u[i];
+  // At a full step every predicted value equals its stored value: fill the one the file lacks.
+  for (std::size_t i = 0; i < fluid_.nOwned; ++i) fluid_.velPred[i] = fluid_.vel[i];
+  for (const EvolvedVariable& v : layout->evolved) {
+    const bool storedInFile = fieldSpec(v.stored).restart;
+    visitCoreField(fluid_, v.stored, [&](auto& stored) {
+      visitCoreField(fluid_, v.predicted, [&](auto& predicted) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(stored)>, std::decay_t<decltype(predicted)>>) {
+          if (storedInFile) predicted = stored;
+          else stored = predicted;
+        }
+      });
+    });
   }
   time_ = h.time;
   step_ = h.step;
@@ -104,7 +115,7 @@ void Simulation::restart(const std::string& requested) {
   nextOutputTime_ = extra(h, "RestartNextOutputTime", path);
   snapshotIndex_ = static_cast<int>(std::lround(extra(h, "RestartSnapshotIndex", path))) + 1;
   restarted_ = true;
-  if (hasImplicitTerms_) buildImplicitNeighbours();  // the first implicit half step needs the neighbour lists
+  if (integrator_.hasImplicitTerms()) buildImplicitNeighbours();  // the first implicit half step needs the neighbour lists
   if (rank_ == 0)
     std::printf("restart from %s: t = %.9g %s, step %ld\n", path.c_str(), time_, scene_.units.time.c_str(), step_);
 }

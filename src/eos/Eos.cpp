@@ -6,9 +6,10 @@
 namespace sph {
 
 void EquationOfStateModel::compute(const double* rho, const double* u, double* p, double* c, std::size_t n) const {
-  for (std::size_t k = 0; k < n; ++k) {
-    p[k] = pressure(rho[k], u[k]);
-    c[k] = soundSpeed(rho[k], u[k]);
+  for (std::size_t k = 0; k < n; ++k) {  // u is null when no material of the run reads e
+    const double energy = u ? u[k] : 0.0;
+    p[k] = pressure(rho[k], energy);
+    c[k] = soundSpeed(rho[k], energy);
   }
 }
 

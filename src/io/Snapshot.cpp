@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "SnapshotHdf5.hpp"
 #include "sph/io/Xdmf.hpp"
@@ -21,22 +22,6 @@ namespace sph {
 namespace {
 
 using namespace snapshot_hdf5;
-
-std::string fieldUnits(const SnapshotHeader& h, int i) {
-  switch (i) {
-    case 1: case 7: return h.units.length;
-    case 2: return h.units.velocity();
-    case 3: return h.units.mass;
-    case 4: return h.units.density(h.dimension);
-    case 5: return h.units.pressure(h.dimension);
-    case 6: return h.units.specificEnergy();
-    case 9: return h.units.acceleration();
-    case 10: return h.units.specificEnergy() + "/" + h.units.time;
-    case 11: return h.units.density(h.dimension) + "/" + h.units.time;
-    case 12: return h.units.velocity();
-    default: return "dimensionless";
-  }
-}
 
 // ---------------------------------------------------------------- attributes
 
@@ -89,24 +74,26 @@ void writeGroup(MPI_Comm comm, const Checker& c, hid_t file, hid_t dxpl, const c
     group = c.make(H5Gcreate2(file, groupName, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
                    std::string("create group ") + groupName);
   });
-  for (int i = 0; i < kNumFields; ++i) {
-    const Field& f = kFields[i];
-    const std::string what = std::string(groupName) + "/" + f.name;
-    const int rank2 = f.comps == 1 ? 1 : 2;
-    if (i == kNumFields / 2) faultInjectionPoint(c);
+  const std::vector<DatasetColumn> columns = datasetColumns(p);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const FieldSpec& f = *columns[i].spec;
+    const std::string what = std::string(groupName) + "/" + f.dataset;
+    const int comps = f.components;
+    const int rank2 = comps == 1 ? 1 : 2;
+    if (i == columns.size() / 2) faultInjectionPoint(c);
     Handle dset, fileSel, memSpace;
     stage(comm, [&] {
-      const hsize_t dims[2] = {nTotal, static_cast<hsize_t>(f.comps)};
+      const hsize_t dims[2] = {nTotal, static_cast<hsize_t>(comps)};
       Handle space = c.make(H5Screate_simple(rank2, dims, nullptr), H5Sclose, "create dataspace for " + what);
-      dset = c.make(H5Dcreate2(group.get(), f.name, fileType(f.type), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+      dset = c.make(H5Dcreate2(group.get(), f.dataset.c_str(), fileType(f.type), space.get(), H5P_DEFAULT, H5P_DEFAULT,
                                H5P_DEFAULT), H5Dclose, "create dataset " + what);
-      writeStringAttr(c, dset.get(), "Units", fieldUnits(header, i));
+      writeStringAttr(c, dset.get(), "Units", quantityUnits(header, f.quantity));
       if (nTotal == 0) return;
       fileSel = c.make(H5Dget_space(dset.get()), H5Sclose, "get dataspace of " + what);
-      const hsize_t memDims[2] = {nLocal > 0 ? nLocal : 1, static_cast<hsize_t>(f.comps)};
+      const hsize_t memDims[2] = {nLocal > 0 ? nLocal : 1, static_cast<hsize_t>(comps)};
       memSpace = c.make(H5Screate_simple(rank2, memDims, nullptr), H5Sclose, "create memory space for " + what);
       if (nLocal > 0) {
-        const hsize_t start[2] = {offset, 0}, count[2] = {nLocal, static_cast<hsize_t>(f.comps)};
+        const hsize_t start[2] = {offset, 0}, count[2] = {nLocal, static_cast<hsize_t>(comps)};
         c.ok(H5Sselect_hyperslab(fileSel.get(), H5S_SELECT_SET, start, nullptr, count, nullptr),
              "select hyperslab of " + what);
       } else {
@@ -117,7 +104,7 @@ void writeGroup(MPI_Comm comm, const Checker& c, hid_t file, hid_t dxpl, const c
     if (nTotal == 0) continue;
     stage(comm, [&] {
       const double dummy[3] = {0, 0, 0};
-      const void* data = nLocal > 0 ? fieldData(p, i) : dummy;
+      const void* data = nLocal > 0 ? columns[i].data : dummy;
       c.ok(H5Dwrite(dset.get(), memType(f.type), memSpace.get(), fileSel.get(), dxpl, data),
            "write dataset " + what);
       c.ok(dset.close(), "close dataset " + what);
@@ -157,8 +144,13 @@ void writeHeader(const Checker& c, hid_t file, const SnapshotHeader& h, const un
 
 void checkInput(const std::string& path, const SnapshotHeader& h, const Particles& p, const char* what) {
   const std::size_t n = p.nOwned;
-  if (p.id.size() < n || p.pos.size() < n || p.vel.size() < n || p.mass.size() < n || p.rho.size() < n ||
-      p.pressure.size() < n || p.u.size() < n || p.h.size() < n || p.material.size() < n)
+  bool short_ = false;
+  forEachColumn(p, [&](const FieldSpec& spec, const auto& column) {
+    using T = typename std::decay_t<decltype(column)>::value_type;
+    const std::size_t per = std::is_same_v<T, Vec3> ? 1 : static_cast<std::size_t>(spec.components);
+    if (!spec.dataset.empty() && column.size() < n * per) short_ = true;
+  });
+  if (short_)
     throw std::runtime_error("snapshot '" + path + "': " + what + " particle fields are shorter than nOwned");
   if (h.dimension < 1 || h.dimension > 3)
     throw std::runtime_error("snapshot '" + path + "': invalid dimension " + std::to_string(h.dimension));
@@ -196,11 +188,14 @@ void writeHdf5(MPI_Comm comm, const std::string& file, const SnapshotHeader& hea
   stage(comm, [&] { c.ok(fileId.close(), "close file"); });
 }
 
-XdmfGrid xdmfGrid(const char* name, const char* group, std::uint64_t count) {
+XdmfGrid xdmfGrid(const char* name, const char* group, std::uint64_t count, const Particles& p) {
   XdmfGrid g{name, group, count, {}};
-  for (const Field& f : kFields)
-    g.fields.push_back({f.name, f.comps, f.type == Type::F64 ? "Float" : (f.type == Type::U64 ? "UInt" : "Int"),
-                        f.type == Type::I32 ? 4 : 8});
+  for (const DatasetColumn& column : datasetColumns(p)) {
+    const FieldSpec& f = *column.spec;
+    const bool integer = f.type != ValueType::F64;
+    g.fields.push_back({f.dataset, f.components, integer ? (f.type == ValueType::U64 ? "UInt" : "Int") : "Float",
+                        f.type == ValueType::I32 ? 4 : (f.type == ValueType::U8 ? 1 : 8)});
+  }
   return g;
 }
 
@@ -230,7 +225,8 @@ void writeSnapshot(MPI_Comm comm, const std::string& path, const SnapshotHeader&
       const std::size_t slash = path.find_last_of('/');
       const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
       writeXdmf(xdmfPathFor(path), base, header.time,
-                {xdmfGrid("Fluid", kGroupNames[0], counts[0]), xdmfGrid("Boundary", kGroupNames[1], counts[1])});
+                {xdmfGrid("Fluid", kGroupNames[0], counts[0], fluid),
+                 xdmfGrid("Boundary", kGroupNames[1], counts[1], boundary ? *boundary : fluid)});
     } catch (const std::exception& e) {
       err = e.what();
     }

@@ -15,37 +15,63 @@ namespace snapshot_hdf5 {
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 
-enum class Type { U64, F64, I32 };
-struct Field { const char* name; Type type; int comps; };
-inline constexpr Field kFields[] = {{"ParticleIDs", Type::U64, 1}, {"Coordinates", Type::F64, 3},
-    {"Velocities", Type::F64, 3}, {"Masses", Type::F64, 1}, {"Densities", Type::F64, 1},
-    {"Pressures", Type::F64, 1}, {"InternalEnergies", Type::F64, 1}, {"SmoothingLengths", Type::F64, 1},
-    {"MaterialIDs", Type::I32, 1},
-    // The integrator's state at the full step, so a restart continues bit for bit:
-    {"Accelerations", Type::F64, 3}, {"InternalEnergyRates", Type::F64, 1}, {"DensityRates", Type::F64, 1},
-    {"XsphVelocities", Type::F64, 3}};
-inline constexpr int kNumFields = sizeof(kFields) / sizeof(kFields[0]);
 inline const char* const kGroupNames[2] = {"/PartType0", "/PartType1"};
 inline const char* const kStandardAttrs[] = {"Time", "Step", "Dimension", "NumPart_Total", "BoxSize",
                                       "BoxMin", "Scene", "CodeVersion", "Kernel"};
 
-inline void* fieldData(Particles& p, int i) {
-  switch (i) {
-    case 0: return p.id.data();       case 1: return p.pos.data();
-    case 2: return p.vel.data();      case 3: return p.mass.data();
-    case 4: return p.rho.data();      case 5: return p.pressure.data();
-    case 6: return p.u.data();        case 7: return p.h.data();
-    case 8: return p.material.data(); case 9: return p.accel.data();
-    case 10: return p.dudt.data();    case 11: return p.drhodt.data();
-    default: return p.xsphVel.data();
-  }
-}
-inline const void* fieldData(const Particles& p, int i) { return fieldData(const_cast<Particles&>(p), i); }
+/// One field of a particle set that has a snapshot dataset: its declaration and its contiguous data.
+struct DatasetColumn {
+  const FieldSpec* spec;
+  void* data;
+};
 
-inline hid_t memType(Type t) {
-  return t == Type::U64 ? H5T_NATIVE_UINT64 : t == Type::F64 ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT32;
+/// The fields of `p`'s layout that are written to snapshots, in declaration order (core, extras).
+inline std::vector<DatasetColumn> datasetColumns(Particles& p) {
+  std::vector<DatasetColumn> out;
+  forEachColumn(p, [&](const FieldSpec& spec, auto& column) {
+    if (!spec.dataset.empty()) out.push_back({&spec, static_cast<void*>(column.data())});
+  });
+  return out;
 }
-inline hid_t fileType(Type t) { return t == Type::U64 ? H5T_STD_U64LE : t == Type::F64 ? H5T_IEEE_F64LE : H5T_STD_I32LE; }
+inline std::vector<DatasetColumn> datasetColumns(const Particles& p) {
+  return datasetColumns(const_cast<Particles&>(p));
+}
+
+inline hid_t memType(ValueType t) {
+  switch (t) {
+    case ValueType::U64: return H5T_NATIVE_UINT64;
+    case ValueType::I32: return H5T_NATIVE_INT32;
+    case ValueType::U8: return H5T_NATIVE_UINT8;
+    case ValueType::F64: break;
+  }
+  return H5T_NATIVE_DOUBLE;
+}
+inline hid_t fileType(ValueType t) {
+  switch (t) {
+    case ValueType::U64: return H5T_STD_U64LE;
+    case ValueType::I32: return H5T_STD_I32LE;
+    case ValueType::U8: return H5T_STD_U8LE;
+    case ValueType::F64: break;
+  }
+  return H5T_IEEE_F64LE;
+}
+
+/// The unit string of a quantity in the snapshot's unit system.
+inline std::string quantityUnits(const SnapshotHeader& h, Quantity q) {
+  switch (q) {
+    case Quantity::Length: return h.units.length;
+    case Quantity::Mass: return h.units.mass;
+    case Quantity::Velocity: return h.units.velocity();
+    case Quantity::Acceleration: return h.units.acceleration();
+    case Quantity::Density: return h.units.density(h.dimension);
+    case Quantity::Pressure: return h.units.pressure(h.dimension);
+    case Quantity::SpecificEnergy: return h.units.specificEnergy();
+    case Quantity::SpecificEnergyRate: return h.units.specificEnergy() + "/" + h.units.time;
+    case Quantity::DensityRate: return h.units.density(h.dimension) + "/" + h.units.time;
+    case Quantity::Dimensionless: break;
+  }
+  return "dimensionless";
+}
 
 /// Suppresses HDF5's automatic error-stack printing for its lifetime (errors become exceptions).
 struct ErrorSilencer {

@@ -63,7 +63,11 @@ herr_t collectName(hid_t, const char* name, const H5A_info_t*, void* out) {
 
 // ---------------------------------------------------------------- reading
 
-void readGroup(const Checker& c, hid_t file, const char* groupName, std::uint64_t n, Particles& p) {
+/// Reads the datasets of the fields of `p`'s layout. A missing dataset is an error for the core
+/// fields every run writes, and, with `strict`, for every field a restart needs; other missing
+/// datasets leave their field zero. The names of the datasets read go to `found`.
+void readGroup(const Checker& c, hid_t file, const char* groupName, std::uint64_t n, Particles& p, bool strict,
+               std::vector<std::string>& found) {
   p.resize(static_cast<std::size_t>(n));
   p.nOwned = p.size();
   if (H5Lexists(file, groupName + 1, H5P_DEFAULT) <= 0) {
@@ -71,31 +75,40 @@ void readGroup(const Checker& c, hid_t file, const char* groupName, std::uint64_
     c.fail(std::string("missing group ") + groupName + " (NumPart_Total says " + std::to_string(n) + ")");
   }
   Handle g = c.make(H5Gopen2(file, groupName, H5P_DEFAULT), H5Gclose, std::string("open group ") + groupName);
-  for (int i = 0; i < kNumFields; ++i) {
-    const Field& f = kFields[i];
-    const std::string what = std::string(groupName) + "/" + f.name;
-    if (H5Lexists(g.get(), f.name, H5P_DEFAULT) <= 0) c.fail("missing dataset " + what);
-    Handle d = c.make(H5Dopen2(g.get(), f.name, H5P_DEFAULT), H5Dclose, "open dataset " + what);
+  const std::shared_ptr<const StateLayout> always = StateDeclaration().layout();  // the core fields of every run
+  for (const DatasetColumn& column : datasetColumns(p)) {
+    const FieldSpec& f = *column.spec;
+    const std::string what = std::string(groupName) + "/" + f.dataset;
+    if (H5Lexists(g.get(), f.dataset.c_str(), H5P_DEFAULT) <= 0) {
+      bool required = strict && f.restart;
+      for (int k = 0; k < kFieldCount; ++k)
+        if (always->has(static_cast<Field>(k)) && fieldSpec(static_cast<Field>(k)).dataset == f.dataset) required = true;
+      if (required) c.fail("missing dataset " + what + (strict ? " (this scene needs it to restart)" : ""));
+      continue;
+    }
+    Handle d = c.make(H5Dopen2(g.get(), f.dataset.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + what);
     Handle space = c.make(H5Dget_space(d.get()), H5Sclose, "get dataspace of " + what);
     hsize_t dims[2] = {0, 0};
     const int nd = H5Sget_simple_extent_ndims(space.get());
     if (nd < 0) c.fail("get rank of " + what);
     if (nd > 2) c.fail("wrong shape: " + what + " has rank " + std::to_string(nd));
     H5Sget_simple_extent_dims(space.get(), dims, nullptr);
-    if (nd != (f.comps == 1 ? 1 : 2) || dims[0] != n || (f.comps == 3 && dims[1] != 3))
+    const hsize_t comps = static_cast<hsize_t>(f.components);
+    if (nd != (comps == 1 ? 1 : 2) || dims[0] != n || (comps > 1 && dims[1] != comps))
       c.fail("wrong shape: " + what + " is " + std::to_string(dims[0]) +
              (nd == 2 ? " x " + std::to_string(dims[1]) : "") + ", expected " + std::to_string(n) +
-             (f.comps == 3 ? " x 3" : ""));
+             (comps > 1 ? " x " + std::to_string(comps) : ""));
     Handle type = c.make(H5Dget_type(d.get()), H5Tclose, "get type of " + what);
     const H5T_class_t cls = H5Tget_class(type.get());
     if (cls != H5T_INTEGER && cls != H5T_FLOAT) c.fail("wrong type: " + what + " is not numeric");
     if (n > 0)
-      c.ok(H5Dread(d.get(), memType(f.type), H5S_ALL, H5S_ALL, H5P_DEFAULT, fieldData(p, i)),
+      c.ok(H5Dread(d.get(), memType(f.type), H5S_ALL, H5S_ALL, H5P_DEFAULT, column.data),
            "read dataset " + what + " (file truncated or corrupt?)");
+    found.push_back(f.dataset);
   }
 }
 
-SnapshotContents readFile(const std::string& path) {
+SnapshotContents readFile(const std::string& path, const std::shared_ptr<const StateLayout>& layout, bool strict) {
   const Checker c{path};
   if (!std::ifstream(path, std::ios::binary).good())
     throw std::runtime_error("snapshot '" + path + "': cannot open (file does not exist or is not readable)");
@@ -150,8 +163,11 @@ SnapshotContents readFile(const std::string& path) {
   h.units.time = readStringAttr(c, u.get(), "/Units", "Time");
   c.ok(u.close(), "close group /Units");
 
-  readGroup(c, file.get(), kGroupNames[0], num[0], out.fluid);
-  readGroup(c, file.get(), kGroupNames[1], num[1], out.boundary);
+  out.fluid = Particles(layout);
+  out.boundary = Particles(layout);
+  readGroup(c, file.get(), kGroupNames[0], num[0], out.fluid, strict, out.datasets);
+  std::vector<std::string> boundaryDatasets;
+  readGroup(c, file.get(), kGroupNames[1], num[1], out.boundary, strict, boundaryDatasets);
   c.ok(file.close(), "close file");
   return out;
 }
@@ -159,10 +175,15 @@ SnapshotContents readFile(const std::string& path) {
 }  // namespace
 
 SnapshotContents readSnapshot(MPI_Comm comm, const std::string& path) {
+  return readSnapshot(comm, path, fullLayout(), false);
+}
+
+SnapshotContents readSnapshot(MPI_Comm comm, const std::string& path, const std::shared_ptr<const StateLayout>& layout,
+                              bool strict) {
   ErrorSilencer silence;
   SnapshotContents out;
   std::string err;
-  try { out = readFile(path); } catch (const std::exception& e) { err = e.what(); }
+  try { out = readFile(path, layout, strict); } catch (const std::exception& e) { err = e.what(); }
   agree(comm, err);  // all ranks read the same file; throw everywhere if any rank failed
   return out;
 }

@@ -5,50 +5,90 @@
 #include <algorithm>
 #include <cstring>
 #include <sstream>
+#include <type_traits>
 
 namespace sph {
 namespace {
 
-constexpr int kKinematicsValues = 16;
-constexpr int kThermoValues = 3;
-constexpr int kAllValues = 28;
-
 double idToDouble(std::uint64_t id) { double d; std::memcpy(&d, &id, sizeof d); return d; }
 std::uint64_t doubleToId(double d) { std::uint64_t id; std::memcpy(&id, &d, sizeof id); return id; }
 
-void putVec(std::vector<double>& b, const Vec3& v) { b.push_back(v.x); b.push_back(v.y); b.push_back(v.z); }
-Vec3 getVec(const double*& c) { Vec3 v{c[0], c[1], c[2]}; c += 3; return v; }
+/// Which declared fields an exchange carries.
+enum class Carried { All, Kinematics, Thermo };
+bool carries(Carried what, const FieldSpec& spec) {
+  switch (what) {
+    case Carried::All: return spec.migrates;
+    case Carried::Kinematics: return spec.halo == HaloGroup::Kinematics;
+    case Carried::Thermo: return spec.halo == HaloGroup::Thermo;
+  }
+  return false;
+}
 
-void packKinematics(const Particles& p, std::size_t i, std::vector<double>& b,
-                    const ImageTransform& image = ImageTransform{}) {
-  b.push_back(idToDouble(p.id[i]));
-  putVec(b, image.position(p.pos[i])); putVec(b, image.vector(p.vel[i])); putVec(b, image.vector(p.velPred[i]));
-  b.push_back(p.mass[i]); b.push_back(p.h[i]); b.push_back(p.u[i]); b.push_back(p.uPred[i]);
-  b.push_back(static_cast<double>(p.material[i]));
-  b.push_back(static_cast<double>(p.isBoundary[i]));
+/// Doubles per particle of the fields `what` carries in the layout of `p`.
+int valuesPerParticle(const Particles& p, Carried what) {
+  int n = 0;
+  forEachColumn(p, [&](const FieldSpec& spec, const auto&) {
+    if (carries(what, spec)) n += spec.components;
+  });
+  return n;
 }
-void unpackKinematics(Particles& p, std::size_t i, const double*& c) {
-  p.id[i] = doubleToId(*c++);
-  p.pos[i] = getVec(c); p.vel[i] = getVec(c); p.velPred[i] = getVec(c);
-  p.mass[i] = *c++; p.h[i] = *c++; p.u[i] = *c++; p.uPred[i] = *c++;
-  p.material[i] = static_cast<std::int32_t>(*c++);
-  p.isBoundary[i] = static_cast<std::uint8_t>(*c++);
+
+/// Append the carried fields of particles `index` to `out`, field by field (each field's values for
+/// all the particles, then the next field), applying each particle's image transform if given.
+void packColumns(const Particles& p, const std::vector<std::uint32_t>& index, const std::vector<ImageTransform>* images,
+                 Carried what, std::vector<double>& out) {
+  forEachColumn(p, [&](const FieldSpec& spec, const auto& column) {
+    if (!carries(what, spec)) return;
+    using T = typename std::decay_t<decltype(column)>::value_type;
+    for (std::size_t k = 0; k < index.size(); ++k) {
+      const std::size_t i = index[k];
+      if constexpr (std::is_same_v<T, Vec3>) {
+        Vec3 v = column[i];
+        if (images && spec.image == ImageRule::Position) v = (*images)[k].position(v);
+        else if (images && spec.image == ImageRule::Vector) v = (*images)[k].vector(v);
+        out.push_back(v.x); out.push_back(v.y); out.push_back(v.z);
+      } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+        out.push_back(idToDouble(column[i]));
+      } else if constexpr (std::is_same_v<T, double>) {
+        const std::size_t c = static_cast<std::size_t>(spec.components);
+        for (std::size_t a = 0; a < c; ++a) out.push_back(column[i * c + a]);
+      } else {
+        out.push_back(static_cast<double>(column[i]));
+      }
+    }
+  });
 }
-void packThermo(const Particles& p, std::size_t i, std::vector<double>& b) {
-  b.push_back(p.rho[i]); b.push_back(p.pressure[i]); b.push_back(p.soundSpeed[i]);
+
+/// Read `count` particles' carried fields, packed by packColumns, into entries [first, first + count).
+void unpackColumns(Particles& p, std::size_t first, std::size_t count, Carried what, const double*& cursor) {
+  forEachColumn(p, [&](const FieldSpec& spec, auto& column) {
+    if (!carries(what, spec)) return;
+    using T = typename std::decay_t<decltype(column)>::value_type;
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t i = first + k;
+      if constexpr (std::is_same_v<T, Vec3>) {
+        column[i] = Vec3{cursor[0], cursor[1], cursor[2]};
+        cursor += 3;
+      } else if constexpr (std::is_same_v<T, std::uint64_t>) {
+        column[i] = doubleToId(*cursor++);
+      } else if constexpr (std::is_same_v<T, double>) {
+        const std::size_t c = static_cast<std::size_t>(spec.components);
+        for (std::size_t a = 0; a < c; ++a) column[i * c + a] = *cursor++;
+      } else {
+        column[i] = static_cast<T>(*cursor++);
+      }
+    }
+  });
 }
-void unpackThermo(Particles& p, std::size_t i, const double*& c) {
-  p.rho[i] = *c++; p.pressure[i] = *c++; p.soundSpeed[i] = *c++;
-}
-void packAll(const Particles& p, std::size_t i, std::vector<double>& b) {
-  packKinematics(p, i, b);
-  packThermo(p, i, b);
-  putVec(b, p.accel[i]); b.push_back(p.dudt[i]); b.push_back(p.drhodt[i]); b.push_back(p.rhoHalf[i]); putVec(b, p.xsphVel[i]);
-}
-void unpackAll(Particles& p, std::size_t i, const double*& c) {
-  unpackKinematics(p, i, c);
-  unpackThermo(p, i, c);
-  p.accel[i] = getVec(c); p.dudt[i] = *c++; p.drhodt[i] = *c++; p.rhoHalf[i] = *c++; p.xsphVel[i] = getVec(c);
+
+/// Unpack the blocks of every source rank (in rank order) into the entries from `first` on.
+void unpackBlocks(Particles& p, std::size_t first, const std::vector<int>& counts, Carried what,
+                  const std::vector<double>& recv) {
+  const double* cursor = recv.data();
+  for (int count : counts) {
+    unpackColumns(p, first, static_cast<std::size_t>(count), what, cursor);
+    first += static_cast<std::size_t>(count);
+  }
 }
 
 }  // namespace
@@ -80,57 +120,81 @@ void ParticleExchange::exchangeBuffers(const std::vector<std::vector<double>>& s
   MPI_Alltoallv(sendFlat.data(), sendCounts.data(), sendDispl.data(), MPI_DOUBLE, recv.data(),
                 recvValueCounts.data(), recvDispl.data(), MPI_DOUBLE, comm_);
   recvCounts.resize(P);
-  for (std::size_t r = 0; r < P; ++r) recvCounts[r] = recvValueCounts[r] / valuesPerParticle;
+  for (std::size_t r = 0; r < P; ++r) recvCounts[r] = valuesPerParticle > 0 ? recvValueCounts[r] / valuesPerParticle : 0;
   seconds_ += MPI_Wtime() - t0;
 }
 
 std::size_t ParticleExchange::migrate(Particles& p, const Decomposition& decomposition) {
   if (p.haloCount() != 0) p.dropHalo();
   const std::size_t P = static_cast<std::size_t>(size_);
-  std::vector<std::vector<double>> send(P);
-  std::size_t kept = 0, sent = 0;
+  // Domain edges: wrap into the periodic box, or mirror back with the normal components of the
+  // fields that reverse on reflection (velocities) reversed.
+  std::vector<std::pair<std::size_t, int>> reflected;  // (particle, axis)
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     for (int a = 0; a < 3; ++a) {
-      if (box_.periodic[a]) {  // wrap into the periodic box
+      if (box_.periodic[a]) {
         const double length = box_.hi[a] - box_.lo[a];
         while (p.pos[i][a] < box_.lo[a]) p.pos[i][a] += length;
         while (p.pos[i][a] >= box_.hi[a]) p.pos[i][a] -= length;
-      } else if (box_.reflective[a]) {  // mirror back, reversing the normal velocity
+      } else if (box_.reflective[a]) {
         const double below = box_.lo[a] - p.pos[i][a], above = p.pos[i][a] - box_.hi[a];
         if (below > 0 || above > 0) {
           p.pos[i][a] = below > 0 ? box_.lo[a] + below : box_.hi[a] - above;
-          p.vel[i][a] = -p.vel[i][a];
-          p.velPred[i][a] = -p.velPred[i][a];
+          reflected.emplace_back(i, a);
         }
       }
     }
-    const int dest = decomposition.owner(p.pos[i]);
-    if (dest == rank_) {
-      if (kept != i) p.copyWithin(i, kept);
-      ++kept;
-    } else {
-      packAll(p, i, send[static_cast<std::size_t>(dest)]);
-      ++sent;
-    }
   }
+  if (!reflected.empty())
+    forEachColumn(p, [&](const FieldSpec& spec, auto& column) {
+      if (!spec.reversedOnReflection) return;
+      using T = typename std::decay_t<decltype(column)>::value_type;
+      if constexpr (std::is_same_v<T, Vec3>) {
+        for (const auto& [i, a] : reflected) column[i][a] = -column[i][a];
+      } else if constexpr (std::is_same_v<T, double>) {
+        if (spec.components == 3)
+          for (const auto& [i, a] : reflected) column[3 * i + static_cast<std::size_t>(a)] *= -1.0;
+      }
+    });
+  std::vector<std::vector<std::uint32_t>> leaving(P);
+  std::vector<std::uint32_t> staying;
+  staying.reserve(p.nOwned);
+  for (std::size_t i = 0; i < p.nOwned; ++i) {
+    const int dest = decomposition.owner(p.pos[i]);
+    if (dest == rank_) staying.push_back(static_cast<std::uint32_t>(i));
+    else leaving[static_cast<std::size_t>(dest)].push_back(static_cast<std::uint32_t>(i));
+  }
+  std::vector<std::vector<double>> send(P);
+  std::size_t sent = 0;
+  for (std::size_t r = 0; r < P; ++r) {
+    if (leaving[r].empty()) continue;
+    packColumns(p, leaving[r], nullptr, Carried::All, send[r]);
+    sent += leaving[r].size();
+  }
+  const std::size_t kept = staying.size();
+  if (sent > 0)  // keep the staying particles in order at the front (staying[k] >= k), field by field
+    forEachColumn(p, [&](const FieldSpec& spec, auto& column) {
+      using T = typename std::decay_t<decltype(column)>::value_type;
+      const std::size_t c = std::is_same_v<T, Vec3> ? 1 : static_cast<std::size_t>(spec.components);
+      for (std::size_t k = 0; k < kept; ++k)
+        for (std::size_t a = 0; a < c; ++a) column[k * c + a] = column[staying[k] * c + a];
+    });
   std::vector<double> recv;
   std::vector<int> counts;
-  exchangeBuffers(send, recv, counts, kAllValues);
-  std::size_t received = recv.size() / kAllValues;
+  exchangeBuffers(send, recv, counts, valuesPerParticle(p, Carried::All));
+  std::size_t received = 0;
+  for (int c : counts) received += static_cast<std::size_t>(c);
   p.nOwned = kept;
   p.resize(kept + received);
   p.nOwned = kept + received;
-  const double* cursor = recv.data();
-  for (std::size_t k = 0; k < received; ++k) unpackAll(p, kept + k, cursor);
+  unpackBlocks(p, kept, counts, Carried::All, recv);
   return sent;
 }
 
 void ParticleExchange::buildHalo(Particles& p, const Decomposition& decomposition, double width) {
   p.dropHalo();
-  const std::size_t P = static_cast<std::size_t>(size_);
   for (auto& s : sendIndex_) s.clear();
   for (auto& s : sendShift_) s.clear();
-  std::vector<std::vector<double>> send(P);
   std::vector<int> targets;
   std::vector<ImageTransform> shifts;
   for (std::size_t i = 0; i < p.nOwned; ++i) {
@@ -157,42 +221,36 @@ void ParticleExchange::buildHalo(Particles& p, const Decomposition& decompositio
       for (int r : targets) {
         sendIndex_[static_cast<std::size_t>(r)].push_back(static_cast<std::uint32_t>(i));
         sendShift_[static_cast<std::size_t>(r)].push_back(shifts[k]);
-        packKinematics(p, i, send[static_cast<std::size_t>(r)], shifts[k]);
       }
     }
   }
-  std::vector<double> recv;
-  exchangeBuffers(send, recv, recvCount_, kKinematicsValues);
-  const std::size_t received = recv.size() / kKinematicsValues;
-  const std::size_t owned = p.nOwned;
-  p.resize(owned + received);
-  p.nOwned = owned;
-  const double* cursor = recv.data();
-  for (std::size_t k = 0; k < received; ++k) unpackKinematics(p, owned + k, cursor);
+  sendHalo(p, HaloGroup::Kinematics, true);
 }
 
 void ParticleExchange::updateHalo(Particles& p, HaloFields fields) {
+  sendHalo(p, fields == HaloFields::Kinematics ? HaloGroup::Kinematics : HaloGroup::Thermo, false);
+}
+
+void ParticleExchange::sendHalo(Particles& p, HaloGroup group, bool fresh) {
   const std::size_t P = static_cast<std::size_t>(size_);
+  const Carried what = group == HaloGroup::Kinematics ? Carried::Kinematics : Carried::Thermo;
   std::vector<std::vector<double>> send(P);
-  const int values = fields == HaloFields::Kinematics ? kKinematicsValues : kThermoValues;
   for (std::size_t r = 0; r < P; ++r)
-    for (std::size_t k = 0; k < sendIndex_[r].size(); ++k) {
-      const std::uint32_t i = sendIndex_[r][k];
-      if (fields == HaloFields::Kinematics) packKinematics(p, i, send[r], sendShift_[r][k]);
-      else packThermo(p, i, send[r]);
-    }
+    if (!sendIndex_[r].empty()) packColumns(p, sendIndex_[r], &sendShift_[r], what, send[r]);
   std::vector<double> recv;
   std::vector<int> counts;
-  exchangeBuffers(send, recv, counts, values);
-  if (recv.size() / static_cast<std::size_t>(values) != p.haloCount())
-    throw std::logic_error("halo update on rank " + std::to_string(rank_) + " received " +
-                             std::to_string(recv.size() / static_cast<std::size_t>(values)) +
-                             " particles for a halo of " + std::to_string(p.haloCount()));
-  const double* cursor = recv.data();
-  for (std::size_t k = 0; k < p.haloCount(); ++k) {
-    if (fields == HaloFields::Kinematics) unpackKinematics(p, p.nOwned + k, cursor);
-    else unpackThermo(p, p.nOwned + k, cursor);
+  const int values = valuesPerParticle(p, what);
+  exchangeBuffers(send, recv, fresh ? recvCount_ : counts, values);
+  const std::size_t received = values > 0 ? recv.size() / static_cast<std::size_t>(values) : 0;
+  if (fresh) {
+    const std::size_t owned = p.nOwned;
+    p.resize(owned + received);
+    p.nOwned = owned;
+  } else if (received != p.haloCount()) {
+    throw std::logic_error("halo update on rank " + std::to_string(rank_) + " received " + std::to_string(received) +
+                           " particles for a halo of " + std::to_string(p.haloCount()));
   }
+  unpackBlocks(p, p.nOwned, fresh ? recvCount_ : counts, what, recv);
 }
 
 void ParticleExchange::updateHaloField(const Particles& p, std::vector<double>& values, int components) {

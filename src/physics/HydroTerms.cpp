@@ -46,6 +46,16 @@ void ContinuityDensity::compute(PhysicsContext& ctx) {
   }
 }
 
+void EquationOfState::declareState(StateDeclaration& state, const SceneConfig& scene) {
+  state.uses(Field::Pressure);
+  state.uses(Field::SoundSpeed);
+  for (const auto& material : scene.materials)
+    if (material.eos && material.eos->usesInternalEnergy()) {
+      state.uses(Field::InternalEnergy);
+      state.uses(Field::PredictedInternalEnergy);
+    }
+}
+
 void EquationOfState::compute(PhysicsContext& ctx) {
   // One call of the material's model per run of consecutive particles of that material (the
   // models are in src/eos/, their equations cited there); the background pressure is added to
@@ -56,8 +66,9 @@ void EquationOfState::compute(PhysicsContext& ctx) {
     const std::int32_t m = p.material[begin];
     for (end = begin + 1; end < p.nOwned && p.material[end] == m;) ++end;
     const EquationOfStateModel& eos = *materials[static_cast<std::size_t>(m)].eos;
-    eos.compute(p.rho.data() + begin, p.uPred.data() + begin, p.pressure.data() + begin, p.soundSpeed.data() + begin,
-                end - begin);
+    // the state holds e only when some material's model reads it (declareState)
+    const double* energy = p.has(Field::PredictedInternalEnergy) ? p.uPred.data() + begin : nullptr;
+    eos.compute(p.rho.data() + begin, energy, p.pressure.data() + begin, p.soundSpeed.data() + begin, end - begin);
     if (eos.barotropic())
       for (std::size_t i = begin; i < end; ++i) p.pressure[i] += background_;
   }
@@ -83,7 +94,7 @@ void EquationOfState::extrapolateToBoundary(PhysicsContext& ctx) const {
     const EquationOfStateModel& eos = *materials[static_cast<std::size_t>(p.material[i])].eos;
     p.pressure[i] = sum / weight;  // Adami et al. 2012, eq. 27 (no body force)
     p.rho[i] = eos.densityOfPressure(p.pressure[i] - background_);  // their eq. 28
-    p.soundSpeed[i] = eos.soundSpeed(p.rho[i], p.uPred[i]);
+    p.soundSpeed[i] = eos.soundSpeed(p.rho[i], 0.0);  // barotropic: independent of e
   }
 }
 
@@ -114,6 +125,7 @@ void PressureGradient::compute(PhysicsContext& ctx) {
 void ArtificialViscosity::compute(PhysicsContext& ctx) {
   Particles& p = ctx.fluid;
   const NeighbourList& nl = ctx.neighbours;
+  const bool hasEnergyRate = p.has(Field::InternalEnergyRate);
   muMax_.assign(p.nOwned, 0.0);
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     Vec3 a;
@@ -135,7 +147,7 @@ void ArtificialViscosity::compute(PhysicsContext& ctx) {
       muMax = std::max(muMax, -mu);
     }
     p.accel[i] += a;
-    if (ctx.evolveEnergy) p.dudt[i] += dudt;
+    if (hasEnergyRate) p.dudt[i] += dudt;
     muMax_[i] = muMax;
   }
 }

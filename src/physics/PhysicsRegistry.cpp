@@ -77,8 +77,11 @@ const std::map<std::string, Factory>& factories() {
        }},
       {"energy_equation", [](const ParamNode&, const SceneConfig&) { return std::make_unique<EnergyEquation>(); }},
       {"laminar_viscosity",
-       [](const ParamNode& p, const SceneConfig&) {
+       [](const ParamNode& p, const SceneConfig& scene) {
          const std::string f = p.choice("formulation", "morris", {"morris", "strain_rate"});
+         if (f == "strain_rate" && (scene.reflective[0] || scene.reflective[1] || scene.reflective[2]))
+           p.fail("formulation", "strain_rate is not supported with reflective domain edges (its tensor is not "
+                                 "mirrored into the images); use morris");
          const bool extrapolate =
              p.choice("boundary_velocity", "prescribed", {"prescribed", "extrapolated"}) == "extrapolated";
          const bool implicit = p.get<bool>("implicit", false);

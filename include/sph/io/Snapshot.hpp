@@ -38,12 +38,18 @@ struct SnapshotContents {
   SnapshotHeader header;
   Particles fluid;
   Particles boundary;
+  std::vector<std::string> datasets;  ///< the datasets of /PartType0 that the file held and were read
 };
 
-/// Every rank reads the whole file (fields id, pos, vel, mass, rho, pressure, u, h, material; the
-/// others are zero; nOwned = size). Throws std::runtime_error (on every rank) naming the file and
-/// what is missing or truncated.
+/// Every rank reads the whole file into particles of every core field (those without a dataset in
+/// the file are zero; nOwned = size). The core datasets every run writes (ids, coordinates,
+/// velocities, masses, smoothing lengths, materials, densities, pressures) must be there. Throws
+/// std::runtime_error (on every rank) naming the file and what is missing or truncated.
 SnapshotContents readSnapshot(MPI_Comm comm, const std::string& path);
+/// The same into particles of `layout`; with `strict`, every field the layout needs for a restart
+/// (FieldSpec::restart) must have its dataset.
+SnapshotContents readSnapshot(MPI_Comm comm, const std::string& path, const std::shared_ptr<const StateLayout>& layout,
+                              bool strict);
 
 /// DIR/snapshot_0007.h5 (index zero-padded to 4 digits).
 std::string snapshotFileName(const std::string& directory, int index);

@@ -16,8 +16,8 @@ namespace sph {
 
 /// Groups of fields sent to the halo; each physics stage asks only for what it reads.
 enum class HaloFields {
-  Kinematics,  ///< id, pos, vel, velPred, mass, h, u, uPred, material (for density and forces)
-  Thermo,      ///< rho, pressure, soundSpeed (after the density and EOS stages)
+  Kinematics,  ///< the fields declared HaloGroup::Kinematics (positions, velocities, masses, h, ...)
+  Thermo,      ///< the fields declared HaloGroup::Thermo (density, pressure, sound speed)
 };
 
 /// Raised when the particle count check fails; the message names the ranks and counts.
@@ -103,6 +103,9 @@ class ParticleExchange {
   std::vector<int> recvCount_;                         ///< per source rank, halo particles received
   double seconds_ = 0.0;
 
+  /// Pack the halo entries' fields of `group` along the send lists, exchange, and unpack into the
+  /// halo (fresh: the halo is new, sized from what arrives).
+  void sendHalo(Particles& p, HaloGroup group, bool fresh);
   void exchangeBuffers(const std::vector<std::vector<double>>& send, std::vector<double>& recv,
                        std::vector<int>& recvCounts, int valuesPerParticle);
 };

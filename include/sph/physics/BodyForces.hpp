@@ -13,8 +13,7 @@ class Gravity final : public PhysicsTerm {
   explicit Gravity(Vec3 g) : g_(g) {}
   std::string name() const override { return "gravity"; }
   Stage stage() const override { return Stage::Force; }
-  std::string reads() const override { return "isBoundary"; }
-  std::string writes() const override { return "accel"; }
+  void declareState(StateDeclaration& state, const SceneConfig&) override { state.uses(Field::Acceleration); }
   void compute(PhysicsContext& ctx) override;
   /// Body-force limit dt <= 0.25 sqrt(h / |g|) (Monaghan 1989).
   void voteTimeStep(const PhysicsContext& ctx, TimeStepVote& vote) const override;
@@ -32,8 +31,7 @@ class Buoyancy final : public PhysicsTerm {
       : g_(g), ambient_(ambientDensity), materials_(std::move(materials)) {}
   std::string name() const override { return "buoyancy"; }
   Stage stage() const override { return Stage::Force; }
-  std::string reads() const override { return "rho, material"; }
-  std::string writes() const override { return "accel"; }
+  void declareState(StateDeclaration& state, const SceneConfig&) override { state.uses(Field::Acceleration); }
   void compute(PhysicsContext& ctx) override;
   /// Body-force limit dt <= 0.25 sqrt(h_i / |a_i|) on this term's acceleration (Monaghan 1989).
   void voteTimeStep(const PhysicsContext& ctx, TimeStepVote& vote) const override;

@@ -13,8 +13,7 @@ class SummationDensity final : public PhysicsTerm {
   explicit SummationDensity(bool includeBoundary = false) : includeBoundary_(includeBoundary) {}
   std::string name() const override { return "summation_density"; }
   Stage stage() const override { return Stage::Density; }
-  std::string reads() const override { return "pos, mass, h"; }
-  std::string writes() const override { return "rho"; }
+  void declareState(StateDeclaration& state, const SceneConfig&) override { state.defines(Field::Density); }
   void compute(PhysicsContext& ctx) override;
 
  private:
@@ -34,8 +33,11 @@ class ContinuityDensity final : public PhysicsTerm {
   explicit ContinuityDensity(double diffusion = 0.0) : diffusion_(diffusion) {}
   std::string name() const override { return "continuity_density"; }
   Stage stage() const override { return Stage::Density; }
-  std::string reads() const override { return diffusion_ > 0 ? "pos, velPred, mass, rho, h" : "pos, velPred, mass"; }
-  std::string writes() const override { return "drhodt"; }
+  /// Defines the density, which the integrator evolves: stored at the half step, predicted for the forces.
+  void declareState(StateDeclaration& state, const SceneConfig&) override {
+    state.defines(Field::Density);
+    state.evolves(Field::HalfStepDensity, Field::Density, Field::DensityRate);
+  }
   void compute(PhysicsContext& ctx) override;
 
  private:
@@ -60,8 +62,8 @@ class EquationOfState final : public PhysicsTerm {
       : extrapolateBoundary_(extrapolateBoundary), background_(backgroundPressure) {}
   std::string name() const override { return "equation_of_state"; }
   Stage stage() const override { return Stage::EquationOfState; }
-  std::string reads() const override { return extrapolateBoundary_ ? "rho, uPred, material, pos" : "rho, uPred, material"; }
-  std::string writes() const override { return extrapolateBoundary_ ? "pressure, soundSpeed, rho (boundary)" : "pressure, soundSpeed"; }
+  /// Pressure and sound speed; the internal energy too when a material's equation of state reads it.
+  void declareState(StateDeclaration& state, const SceneConfig& scene) override;
   void compute(PhysicsContext& ctx) override;
   /// Acoustic CFL limit: dt <= l_K h_i / c_i (Courant 1928; l_K = kernel gradient length).
   void voteTimeStep(const PhysicsContext& ctx, TimeStepVote& vote) const override;
@@ -78,8 +80,7 @@ class PressureGradient final : public PhysicsTerm {
  public:
   std::string name() const override { return "pressure_gradient"; }
   Stage stage() const override { return Stage::Force; }
-  std::string reads() const override { return "pos, mass, rho, pressure"; }
-  std::string writes() const override { return "accel"; }
+  void declareState(StateDeclaration& state, const SceneConfig&) override { state.uses(Field::Acceleration); }
   void compute(PhysicsContext& ctx) override;
 };
 
@@ -93,8 +94,8 @@ class ArtificialViscosity final : public PhysicsTerm {
       : alpha_(alpha), beta_(beta), eta2Factor_(eta2Factor) {}
   std::string name() const override { return "artificial_viscosity"; }
   Stage stage() const override { return Stage::Force; }
-  std::string reads() const override { return "pos, velPred, mass, rho, soundSpeed, h"; }
-  std::string writes() const override { return "accel, dudt"; }
+  /// Adds to de/dt only when the state holds it (an energy equation evolves e).
+  void declareState(StateDeclaration& state, const SceneConfig&) override { state.uses(Field::Acceleration); }
   void compute(PhysicsContext& ctx) override;
   /// Viscous CFL limit, dt <= l_K h_i / (c_i + 0.6 (alpha c_i + beta max_j |mu_ij|))
   /// (Monaghan 1989, J. Comput. Phys. 82:1, eq. 4.6 with Courant number 1).
@@ -114,8 +115,10 @@ class EnergyEquation final : public PhysicsTerm {
  public:
   std::string name() const override { return "energy_equation"; }
   Stage stage() const override { return Stage::Force; }
-  std::string reads() const override { return "pos, velPred, mass, rho, pressure"; }
-  std::string writes() const override { return "dudt"; }
+  /// The integrator evolves e with this rate.
+  void declareState(StateDeclaration& state, const SceneConfig&) override {
+    state.evolves(Field::InternalEnergy, Field::PredictedInternalEnergy, Field::InternalEnergyRate);
+  }
   void compute(PhysicsContext& ctx) override;
 };
 

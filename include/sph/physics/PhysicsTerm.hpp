@@ -1,6 +1,8 @@
 // PhysicsTerm: the interface of every physics term a scene can switch on (density, equation of
 // state, pressure gradient, artificial viscosity, energy equation, ...): the stage it runs in, the
-// fields it reads and writes, its computation over the neighbour lists, and its time-step vote.
+// per-particle state it declares (fields it uses, defines, evolves or drifts with), its computation
+// over the neighbour lists, and its time-step vote. The integrator and the run loop know terms only
+// through this interface (docs/ARCHITECTURE.md).
 #pragma once
 #include <functional>
 #include <limits>
@@ -21,13 +23,12 @@ struct PhysicsContext {
   Particles& fluid;
   const NeighbourList& neighbours;
   const SceneConfig& scene;
-  bool evolveEnergy = false;   ///< whether de/dt is integrated (the energy_equation term is on)
   double gradientLength = 1.0; ///< kernel gradient length in units of h (time-step control)
   /// Fill the halo entries of a per-particle array (`components` values each, owned entries first)
   /// from the owning ranks: for terms that need a derived field of their neighbours.
-  std::function<void(std::vector<double>& values, int components)> refreshHalo;
+  std::function<void(std::vector<double>& values, int components)> refreshHalo{};
   /// Sum of a value over all ranks (collective; unset: one rank, the value itself).
-  std::function<double(double)> sumOverRanks;
+  std::function<double(double)> sumOverRanks{};
 };
 
 /// A limit on the time step and the name of what sets it.
@@ -41,13 +42,16 @@ struct TimeStepVote {
 
 class PhysicsTerm {
  public:
-  /// Stages run in this order each step; the halo's rho, p and c are refreshed before Force.
-  enum class Stage { Density, EquationOfState, Force };
+  /// Stages run in this order each step; the halo's Thermo fields (rho, p, c) are refreshed before
+  /// Force. Update runs after the forces (e.g. the smoothing lengths for the next step).
+  enum class Stage { Density, EquationOfState, Force, Update };
   virtual ~PhysicsTerm() = default;
   virtual std::string name() const = 0;
   virtual Stage stage() const = 0;
-  virtual std::string reads() const = 0;   ///< fields read, for the manual and the log
-  virtual std::string writes() const = 0;  ///< fields written
+  /// The per-particle state the term needs (ParticleState.hpp): the fields it uses (allocated),
+  /// defines (set from scratch; one term per field), evolves (advanced by the integrator) or
+  /// drifts with, and new fields of its own. Called once, before the particles are built.
+  virtual void declareState(StateDeclaration& state, const SceneConfig& scene) = 0;
   virtual void compute(PhysicsContext& ctx) = 0;
   /// The stability limit this term puts on the step (Courant number 1; the integrator applies
   /// the scene's safety factor in adaptive mode). Collective reductions are done by the caller.

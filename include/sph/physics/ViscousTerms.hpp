@@ -30,8 +30,7 @@ class LaminarViscosity final : public PhysicsTerm {
       : formulation_(f), extrapolateBoundary_(extrapolateBoundary), implicit_(implicit), settings_(settings) {}
   std::string name() const override { return "laminar_viscosity"; }
   Stage stage() const override { return Stage::Force; }
-  std::string reads() const override { return "pos, velPred, mass, rho, h, material"; }
-  std::string writes() const override { return implicit_ ? "vel (implicit step)" : "accel"; }
+  void declareState(StateDeclaration& state, const SceneConfig&) override { state.uses(Field::Acceleration); }
   void compute(PhysicsContext& ctx) override;
   /// Viscous diffusion limit dt <= 0.125 h_i^2 / nu_i, nu = mu / rho (Morris et al. 1997, eq. 18);
   /// none when implicit (backward Euler is unconditionally stable).
@@ -73,8 +72,8 @@ class Xsph final : public PhysicsTerm {
       : epsilon_(epsilon), includeBoundary_(includeBoundary), shifting_(shifting) {}
   std::string name() const override { return "xsph"; }
   Stage stage() const override { return Stage::Force; }
-  std::string reads() const override { return "pos, velPred, mass, rho"; }
-  std::string writes() const override { return "xsphVel"; }
+  /// The particles drift with v + the correction this term writes.
+  void declareState(StateDeclaration& state, const SceneConfig&) override { state.driftsWith(Field::DriftCorrection); }
   void compute(PhysicsContext& ctx) override;
 
  private:
@@ -93,8 +92,7 @@ class BoundaryForce final : public PhysicsTerm {
       : d_(strength), r0_(r0), n1_(n1), n2_(n2), rMin_(rMinFactor * r0) {}
   std::string name() const override { return "boundary_force"; }
   Stage stage() const override { return Stage::Force; }
-  std::string reads() const override { return "pos, isBoundary"; }
-  std::string writes() const override { return "accel"; }
+  void declareState(StateDeclaration& state, const SceneConfig&) override { state.uses(Field::Acceleration); }
   void compute(PhysicsContext& ctx) override;
   /// Body-force limit dt <= 0.25 sqrt(h_i / |a_i|) on this term's acceleration (Monaghan 1989).
   void voteTimeStep(const PhysicsContext& ctx, TimeStepVote& vote) const override;
