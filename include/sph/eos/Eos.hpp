@@ -26,7 +26,8 @@ class EquationOfStateModel {
   /// Sound speed c(rho, e).
   virtual double soundSpeed(double rho, double u) const = 0;
   /// p[k] = p(rho[k], u[k]) and c[k] = c(rho[k], u[k]) for k < n over contiguous arrays: the same
-  /// values as pressure() and soundSpeed(), with one virtual call per run of particles.
+  /// values as pressure() and soundSpeed(), with one virtual call per run of particles. `u` may be
+  /// null when the particle state carries no e (no material uses it): barotropic models ignore it.
   virtual void compute(const double* rho, const double* u, double* p, double* c, std::size_t n) const;
 
   /// True when the pressure depends on the internal energy (the particle state must carry e, and
