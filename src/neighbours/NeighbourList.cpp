@@ -2,6 +2,8 @@
 // anchored grid, each cell ordered by global id) and the kernel-templated pair loop.
 #include "sph/neighbours/NeighbourList.hpp"
 
+#include "sph/neighbours/PairView.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -59,7 +61,7 @@ void pairLoop(const Particles& p, const CellGrid& grid, const std::vector<long>&
             if (j == i) continue;
             const Vec3 dxv = xi - p.pos[j];
             const double r2 = norm2(dxv);
-            const double hij = 0.5 * (hi + p.h[j]);
+            const double hij = pairSmoothingLength(hi, p.h[j]);
             const double reachR = support * hij;
             if (r2 >= reachR * reachR) continue;
             const double r = std::sqrt(r2);
@@ -144,12 +146,12 @@ void buildNeighbourListBruteForce(const Particles& p, const KernelPair& kernels,
     for (std::size_t j = 0; j < p.size(); ++j) {
       if (j == i) continue;
       const double r = norm(p.pos[i] - p.pos[j]);
-      if (r < support * 0.5 * (p.h[i] + p.h[j])) found.push_back(static_cast<std::uint32_t>(j));
+      if (r < support * pairSmoothingLength(p.h[i], p.h[j])) found.push_back(static_cast<std::uint32_t>(j));
     }
     std::sort(found.begin(), found.end(), [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
     for (std::uint32_t j : found) {
       const double r = norm(p.pos[i] - p.pos[j]);
-      const double hij = 0.5 * (p.h[i] + p.h[j]);
+      const double hij = pairSmoothingLength(p.h[i], p.h[j]);
       out.index.push_back(j);
       out.W.push_back(kernelW(kernels.density, r, hij, dimension));
       out.G.push_back(r > 0 ? kernelDWdr(kernels.gradient, r, hij, dimension) / r : 0.0);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sph/neighbours/PairView.hpp"
+
 namespace sph {
 
 void SummationDensity::compute(PhysicsContext& ctx) {
@@ -25,20 +27,18 @@ void ContinuityDensity::compute(PhysicsContext& ctx) {
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     double rate = 0.0;
     if (!p.isBoundary[i]) {
-      for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::uint32_t j = nl.index[k];
-        rate += p.mass[j] * nl.G[k] * dot(p.velPred[i] - p.velPred[j], p.pos[i] - p.pos[j]);
-      }
+      forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+        rate += p.mass[pair.j] * pair.G * dot(p.velPred[i] - p.velPred[pair.j], pair.xij);
+      });
       if (diffusion_ > 0.0) {
         // delta-SPH diffusion (Molteni & Colagrossi 2009, eq. 9): (x_ji . grad_i W_ij) / r^2 = -G_ij.
         const double c0 = materials[static_cast<std::size_t>(p.material[i])].eos->referenceSoundSpeed();
         double diffusive = 0.0;
-        for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-          const std::uint32_t j = nl.index[k];
-          if (p.isBoundary[j]) continue;
-          const double hij = 0.5 * (p.h[i] + p.h[j]);
-          diffusive += hij * 2.0 * (p.rho[j] - p.rho[i]) * (-nl.G[k]) * p.mass[j] / p.rho[j];
-        }
+        forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+          const std::uint32_t j = pair.j;
+          if (p.isBoundary[j]) return;
+          diffusive += pair.hij * 2.0 * (p.rho[j] - p.rho[i]) * (-pair.G) * p.mass[j] / p.rho[j];
+        });
         rate += diffusion_ * c0 * diffusive;
       }
     }
@@ -82,13 +82,8 @@ void EquationOfState::extrapolateToBoundary(PhysicsContext& ctx) const {
   const auto& materials = ctx.scene.materials;
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     if (!p.isBoundary[i]) continue;
-    double sum = 0.0, weight = 0.0;
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.index[k];
-      if (p.isBoundary[j]) continue;
-      sum += p.pressure[j] * nl.W[k];
-      weight += nl.W[k];
-    }
+    const ShepardSum<double> fluid = fluidShepardSum(p, nl, i, p.pressure);
+    const double sum = fluid.sum, weight = fluid.weight;
     if (!(weight > 0.0)) continue;  // no fluid in reach: the particle keeps the state of its own density
     // barotropic models only (the others are refused when the term is built)
     const EquationOfStateModel& eos = *materials[static_cast<std::size_t>(p.material[i])].eos;
@@ -112,12 +107,12 @@ void PressureGradient::compute(PhysicsContext& ctx) {
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     const double pi = p.pressure[i] / (p.rho[i] * p.rho[i]);
     Vec3 a;
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.index[k];
+    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+      const std::uint32_t j = pair.j;
       const double pj = p.pressure[j] / (p.rho[j] * p.rho[j]);
-      const double s = p.mass[j] * (pi + pj) * nl.G[k];
-      a -= s * (p.pos[i] - p.pos[j]);
-    }
+      const double s = p.mass[j] * (pi + pj) * pair.G;
+      a -= s * pair.xij;
+    });
     p.accel[i] += a;
   }
 }
@@ -130,22 +125,22 @@ void ArtificialViscosity::compute(PhysicsContext& ctx) {
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     Vec3 a;
     double dudt = 0.0, muMax = 0.0;
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.index[k];
-      const Vec3 xij = p.pos[i] - p.pos[j];
+    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+      const std::uint32_t j = pair.j;
+      const Vec3& xij = pair.xij;
       const Vec3 vij = p.velPred[i] - p.velPred[j];
       const double vx = dot(vij, xij);
-      if (vx >= 0.0) continue;
-      const double hij = 0.5 * (p.h[i] + p.h[j]);
-      const double mu = hij * vx / (norm2(xij) + eta2Factor_ * hij * hij);
+      if (vx >= 0.0) return;
+      const double hij = pair.hij;
+      const double mu = hij * vx / (pair.r2 + eta2Factor_ * hij * hij);
       const double cbar = 0.5 * (p.soundSpeed[i] + p.soundSpeed[j]);
       const double rhobar = 0.5 * (p.rho[i] + p.rho[j]);
       const double piij = (-alpha_ * cbar * mu + beta_ * mu * mu) / rhobar;
-      const double s = p.mass[j] * piij * nl.G[k];  // m_j Pi_ij G_ij; grad_i W_ij = G_ij x_ij
+      const double s = p.mass[j] * piij * pair.G;  // m_j Pi_ij G_ij; grad_i W_ij = G_ij x_ij
       a -= s * xij;
       dudt += 0.5 * s * vx;
       muMax = std::max(muMax, -mu);
-    }
+    });
     p.accel[i] += a;
     if (hasEnergyRate) p.dudt[i] += dudt;
     muMax_[i] = muMax;
@@ -168,13 +163,12 @@ void EnergyEquation::compute(PhysicsContext& ctx) {
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     const double pi = p.pressure[i] / (p.rho[i] * p.rho[i]);
     double dudt = 0.0;
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.index[k];
+    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+      const std::uint32_t j = pair.j;
       const double pj = p.pressure[j] / (p.rho[j] * p.rho[j]);
-      const Vec3 xij = p.pos[i] - p.pos[j];
       const Vec3 vij = p.velPred[i] - p.velPred[j];
-      dudt += 0.5 * p.mass[j] * (pi + pj) * nl.G[k] * dot(vij, xij);
-    }
+      dudt += 0.5 * p.mass[j] * (pi + pj) * pair.G * dot(vij, pair.xij);
+    });
     p.dudt[i] += dudt;
   }
 }

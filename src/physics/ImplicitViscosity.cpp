@@ -5,6 +5,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "sph/neighbours/PairView.hpp"
+
 namespace sph {
 namespace {
 
@@ -20,15 +22,13 @@ void pairWeights(const PhysicsContext& ctx, double dt, std::vector<double>& weig
     if (p.isBoundary[i]) continue;
     const double mui = materials[static_cast<std::size_t>(p.material[i])].viscosity;
     double sum = 0.0;
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.index[k];
-      const double r2 = norm2(p.pos[i] - p.pos[j]);
-      const double hij = 0.5 * (p.h[i] + p.h[j]);
+    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+      const std::uint32_t j = pair.j;
       const double muj = materials[static_cast<std::size_t>(p.material[j])].viscosity;
-      // x_ij . grad_i W_ij = G_ij r^2 (G = dW/dr / r < 0), Morris et al. 1997, eq. 8
-      weight[k] = -p.mass[i] * p.mass[j] * (mui + muj) / (p.rho[i] * p.rho[j]) * nl.G[k] * r2 / (r2 + 0.01 * hij * hij);
-      sum += weight[k];
-    }
+      // the Morris weight (G = dW/dr / r < 0, so w_ij >= 0), Morris et al. 1997, eq. 8
+      weight[pair.k] = morrisWeight(-p.mass[i] * p.mass[j] * (mui + muj) / (p.rho[i] * p.rho[j]), pair.G, pair.r2, pair.hij);
+      sum += weight[pair.k];
+    });
     diagonal[i] = p.mass[i] + dt * sum;
   }
 }

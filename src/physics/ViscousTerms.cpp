@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sph/neighbours/PairView.hpp"
+
 namespace sph {
 namespace {
 
@@ -31,14 +33,9 @@ void LaminarViscosity::viscousVelocities(PhysicsContext& ctx) {
   const NeighbourList& nl = ctx.neighbours;
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     if (!p.isBoundary[i]) continue;
-    Vec3 sum;
-    double weight = 0.0;
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.index[k];
-      if (p.isBoundary[j]) continue;
-      sum += nl.W[k] * p.velPred[j];
-      weight += nl.W[k];
-    }
+    const ShepardSum<Vec3> fluid = fluidShepardSum(p, nl, i, p.velPred);
+    const Vec3 sum = fluid.sum;
+    const double weight = fluid.weight;
     const Vec3 v = weight > 0.0 ? 2.0 * p.velPred[i] - (1.0 / weight) * sum : p.velPred[i];
     for (int a = 0; a < 3; ++a) wallBuffer_[3 * i + static_cast<std::size_t>(a)] = v[a];
   }
@@ -61,16 +58,12 @@ void LaminarViscosity::computeMorris(PhysicsContext& ctx) const {
     if (p.isBoundary[i]) continue;
     const double mui = viscosityOf(ctx, i);
     Vec3 a;
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.index[k];
-      const Vec3 xij = p.pos[i] - p.pos[j];
-      const double r2 = norm2(xij);
-      const double hij = 0.5 * (p.h[i] + p.h[j]);
-      // x_ij . grad_i W_ij = G_ij r^2
-      const double factor = p.mass[j] * (mui + viscosityOf(ctx, j)) / (p.rho[i] * p.rho[j]) * nl.G[k] * r2 /
-                            (r2 + 0.01 * hij * hij);
+    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+      const std::uint32_t j = pair.j;
+      const double factor =
+          morrisWeight(p.mass[j] * (mui + viscosityOf(ctx, j)) / (p.rho[i] * p.rho[j]), pair.G, pair.r2, pair.hij);
       a += factor * (velocity_[i] - velocity_[j]);
-    }
+    });
     p.accel[i] += a;
   }
 }
@@ -84,14 +77,14 @@ void LaminarViscosity::computeStrainRate(PhysicsContext& ctx) {
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     double* e = &strain_[6 * i];
     double grad[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};  // sum_j m_j/rho_j v_ji^a d_b W_ij
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.index[k];
-      const Vec3 dW = nl.G[k] * (p.pos[i] - p.pos[j]);
+    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+      const std::uint32_t j = pair.j;
+      const Vec3 dW = pair.gradW();
       const Vec3 vji = velocity_[j] - velocity_[i];
       const double v = p.mass[j] / p.rho[j];
       for (int a = 0; a < dim; ++a)
         for (int b = 0; b < dim; ++b) grad[a][b] += v * vji[a] * dW[b];
-    }
+    });
     const double divergence = grad[0][0] + grad[1][1] + grad[2][2];
     for (int a = 0; a < 3; ++a) e[a] = 2.0 * grad[a][a] - 2.0 / 3.0 * divergence;
     e[3] = grad[0][1] + grad[1][0];
@@ -105,17 +98,17 @@ void LaminarViscosity::computeStrainRate(PhysicsContext& ctx) {
     const double si = viscosityOf(ctx, i) / (p.rho[i] * p.rho[i]);
     const double* ei = &strain_[6 * i];
     Vec3 acc;
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.index[k];
+    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+      const std::uint32_t j = pair.j;
       const double sj = viscosityOf(ctx, j) / (p.rho[j] * p.rho[j]);
       const double* ej = &strain_[6 * static_cast<std::size_t>(j)];
-      const Vec3 dW = nl.G[k] * (p.pos[i] - p.pos[j]);
+      const Vec3 dW = pair.gradW();
       for (int a = 0; a < dim; ++a) {
         double s = 0.0;
         for (int b = 0; b < dim; ++b) s += (si * component(ei, a, b) + sj * component(ej, a, b)) * dW[b];
         acc[a] += p.mass[j] * s;
       }
-    }
+    });
     p.accel[i] += acc;
   }
 }
@@ -153,12 +146,12 @@ void Xsph::compute(PhysicsContext& ctx) {
     Vec3 correction;
     Vec3 gradC;
     if (!p.isBoundary[i]) {
-      for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-        const std::uint32_t j = nl.index[k];
-        gradC += (p.mass[j] / p.rho[j] * nl.G[k]) * (p.pos[i] - p.pos[j]);  // grad C_i (Lind et al. 2012, eq. 22)
-        if (p.isBoundary[j] && !includeBoundary_) continue;
-        correction -= (p.mass[j] / p.rho[j] * nl.W[k]) * (p.velPred[i] - p.velPred[j]);
-      }
+      forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+        const std::uint32_t j = pair.j;
+        gradC += (p.mass[j] / p.rho[j] * pair.G) * pair.xij;  // grad C_i (Lind et al. 2012, eq. 22)
+        if (p.isBoundary[j] && !includeBoundary_) return;
+        correction -= (p.mass[j] / p.rho[j] * pair.W) * (p.velPred[i] - p.velPred[j]);
+      });
     }
     // XSPH plus the shifting velocity -A h |v| grad C (Skillen et al. 2013, eq. 13, divided by dt)
     p.xsphVel[i] = epsilon_ * correction - (shifting_ * p.h[i] * norm(p.velPred[i])) * gradC;
@@ -182,12 +175,12 @@ void BoundaryForce::compute(PhysicsContext& ctx) {
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     if (p.isBoundary[i]) continue;
     Vec3 a;
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
-      const std::uint32_t j = nl.index[k];
-      if (!p.isBoundary[j]) continue;
-      const Vec3 xij = p.pos[i] - p.pos[j];
-      const double r2 = norm2(xij);
-      if (r2 >= r0_ * r0_) continue;
+    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+      const std::uint32_t j = pair.j;
+      if (!p.isBoundary[j]) return;
+      const Vec3& xij = pair.xij;
+      const double r2 = pair.r2;
+      if (r2 >= r0_ * r0_) return;
       if (r2 < rMin_ * rMin_) {
         ++clamped_;
         if (!warned_) {
@@ -199,7 +192,7 @@ void BoundaryForce::compute(PhysicsContext& ctx) {
         }
       }
       a += acceleration(xij);
-    }
+    });
     p.accel[i] += a;
     accelMagnitude_[i] = norm(a);
   }
