@@ -3,6 +3,13 @@
 
 namespace sph {
 
+std::vector<double> SceneConfig::materialCoefficient(const std::string& key, double fallback) const {
+  std::vector<double> values(materials.size(), fallback);
+  for (std::size_t i = 0; i < materials.size() && i < materialSections.size(); ++i)
+    values[i] = materialSections[i].nonNegative(key, fallback);
+  return values;
+}
+
 int SceneConfig::materialIndex(const std::string& materialName) const {
   for (std::size_t i = 0; i < materials.size(); ++i)
     if (materials[i].name == materialName) return static_cast<int>(i);
@@ -78,6 +85,7 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
     mat.viscosity = m.nonNegative("viscosity", 0.0);
     mat.eos = makeEquationOfState(m.child("eos"), EosContext{m, mat.restDensity});
     cfg.materials.push_back(mat);
+    cfg.materialSections.push_back(m);
   }
 
   if (root.isMap("kernel")) {

@@ -80,7 +80,15 @@ struct SceneConfig {
   DecompositionConfig decomposition;
   RiemannAnalysisConfig riemann;
 
+  /// The scene file's section of each material (empty for scenes built in code), from which
+  /// physics terms read their per-material coefficients (materialCoefficient).
+  std::vector<ParamNode> materialSections;
+
   int materialIndex(const std::string& name) const;  ///< -1 when absent
+  /// A coefficient that each material may set in its own section (`materials[i].<key>`, >= 0,
+  /// `fallback` where absent): one value per material. For physics terms, which declare their
+  /// per-material keys this way (an unread key is refused as unknown).
+  std::vector<double> materialCoefficient(const std::string& key, double fallback) const;
 };
 
 /// Read the solver-wide sections of the scene (not `physics` and `initial_conditions`).
