@@ -41,6 +41,7 @@ sph_add_test(test_physics_terms test_physics_terms.cpp RANKS 1)
 sph_add_test(test_decomposition test_decomposition.cpp RANKS 1)
 sph_add_test(test_steady_state test_steady_state.cpp RANKS 1 2)
 sph_add_test(test_implicit_viscosity test_implicit_viscosity.cpp RANKS 1 2)
+sph_add_test(test_conductivity test_conductivity.cpp RANKS 1 2)
 sph_add_test(test_eos test_eos.cpp RANKS 1)
 
 # The Python package python/sph, found through PYTHONPATH (no pip install needed); each test exits 77

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sph/physics/ArtificialConductivity.hpp"
 #include "sph/physics/BodyForces.hpp"
 #include "sph/physics/HydroTerms.hpp"
 #include "sph/physics/ViscousTerms.hpp"
@@ -74,6 +75,11 @@ const std::map<std::string, Factory>& factories() {
          const double beta = p.nonNegative("beta", 2.0);
          const double eta2 = p.positive("eta2_factor", 0.01);
          return std::make_unique<ArtificialViscosity>(alpha, beta, eta2);
+       }},
+      {"artificial_conductivity",
+       [](const ParamNode& p, const SceneConfig& scene) {
+         return std::make_unique<ArtificialConductivity>(
+             scene.materialCoefficient("conductivity_alpha", p.nonNegative("alpha", 1.0)));
        }},
       {"energy_equation", [](const ParamNode&, const SceneConfig&) { return std::make_unique<EnergyEquation>(); }},
       {"laminar_viscosity",
