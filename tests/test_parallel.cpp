@@ -93,6 +93,8 @@ INSTANTIATE_TEST_SUITE_P(
                       SceneCase{"tests/scenes/blast_3d.yaml", {"decomposition={type: metis, cells: 6}"}},
                       SceneCase{"tests/scenes/walls_2d.yaml", {"time.max_steps=60"}},
                       SceneCase{"tests/scenes/walls_2d.yaml", {"time.max_steps=60", "decomposition={type: metis, cells: 8}"}},
+                      // delta-SPH density diffusion reads the halo's densities in the Density stage
+                      SceneCase{"tests/scenes/walls_2d.yaml", {"time.max_steps=60", "physics.continuity_density.diffusion=0.1"}},
                       // rebalancing every 5 steps at any imbalance: cuts move, results must not
                       SceneCase{"cases/sod_cubic_spline.yaml", {"decomposition={rebalance_every: 5, imbalance: 1.0}"}},
                       SceneCase{"tests/scenes/blast_2d.yaml",

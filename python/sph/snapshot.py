@@ -101,7 +101,8 @@ def read_snapshot(path, part_type="PartType0"):
         ids=ids[order], pos=vec("Coordinates"), vel=vec("Velocities"),
         mass=np.asarray(data["Masses"], dtype=float), rho=np.asarray(data["Densities"], dtype=float),
         pressure=np.asarray(data["Pressures"], dtype=float),
-        u=np.asarray(data["InternalEnergies"], dtype=float),
+        # written only when the run evolves or reads e (not for barotropic fluids): zeros then
+        u=np.asarray(data["InternalEnergies"], dtype=float) if "InternalEnergies" in data else np.zeros(len(ids)),
         h=np.asarray(data["SmoothingLengths"], dtype=float),
         material=np.asarray(data["MaterialIDs"]) if "MaterialIDs" in data else None,
     )

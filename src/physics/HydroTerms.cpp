@@ -24,6 +24,9 @@ void ContinuityDensity::compute(PhysicsContext& ctx) {
   Particles& p = ctx.fluid;
   const NeighbourList& nl = ctx.neighbours;
   const auto& materials = ctx.scene.materials;
+  // The diffusion reads the neighbours' densities, which the halo carries only from the Thermo
+  // refresh before the forces: fetch this step's (predicted) densities now.
+  if (diffusion_ > 0.0 && ctx.refreshHalo) ctx.refreshHalo(p.rho, 1);
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     double rate = 0.0;
     if (!p.isBoundary[i]) {
