@@ -58,9 +58,9 @@ TEST(Cli, HelpPrintsUsageAndExitsZero) {
   for (const char* flag : {"--help", "-h"}) {
     const Result r = runSph(flag);
     EXPECT_EQ(r.status, 0) << flag << ": " << SHOW(r);
-    EXPECT_TRUE(contains(r.out, "usage:")) << SHOW(r);
-    EXPECT_TRUE(contains(r.out, "--set")) << SHOW(r);
-    EXPECT_TRUE(contains(r.out, "--output")) << SHOW(r);
+    EXPECT_TRUE(contains(r.out, "usage:")) << flag << ": " << SHOW(r);
+    EXPECT_TRUE(contains(r.out, "--set")) << flag << ": " << SHOW(r);
+    EXPECT_TRUE(contains(r.out, "--output")) << flag << ": " << SHOW(r);
   }
 }
 

@@ -38,7 +38,8 @@ TEST(Slabs, WeightedCutsBalanceTheWork) {
     const auto d = SlabDecomposition::balanced(0, ranks, along, w);
     const auto work = workPerRank(d, ranks, x, w);
     const double mean = std::accumulate(work.begin(), work.end(), 0.0) / ranks;
-    for (double v : work) EXPECT_NEAR(v / mean, 1.0, 0.01) << ranks << " ranks";
+    for (std::size_t r = 0; r < work.size(); ++r)
+      EXPECT_NEAR(work[r] / mean, 1.0, 0.01) << "rank " << r << " of " << ranks;
   }
 }
 
@@ -57,7 +58,8 @@ TEST_P(Metis, PartitionBalancesTheWork) {
   const auto work = workPerRank(d, ranks, x, w);
   const double mean = std::accumulate(work.begin(), work.end(), 0.0) / ranks;
   // METIS balances to its default 3 % load imbalance on the cell graph (cells of ~150 particles).
-  for (double v : work) EXPECT_NEAR(v / mean, 1.0, 0.06) << dim << "D, " << ranks << " ranks";
+  for (std::size_t r = 0; r < work.size(); ++r)
+    EXPECT_NEAR(work[r] / mean, 1.0, 0.06) << dim << "D, rank " << r << " of " << ranks;
   // The same input gives the same map (every rank computes it independently).
   EXPECT_EQ(metisPartition(grid, ranks, x, w).owners(), d.owners());
 }

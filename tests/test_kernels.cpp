@@ -183,8 +183,8 @@ TEST_P(KernelTest, CompactSupport) {
   const double kappa = support();
   for (double h : {0.5, 1.0, 2.0}) {  // powers of two: r = kappa h and r / h = kappa are exact
     for (double q : {kappa, std::nextafter(kappa, 10.0 * kappa), 1.01 * kappa, 1.5 * kappa, 10.0 * kappa}) {
-      EXPECT_EQ(kernelW(k, q * h, h, d), 0.0) << "q = " << q;
-      EXPECT_EQ(kernelDWdr(k, q * h, h, d), 0.0) << "q = " << q;
+      EXPECT_EQ(kernelW(k, q * h, h, d), 0.0) << "q = " << q << ", h = " << h;
+      EXPECT_EQ(kernelDWdr(k, q * h, h, d), 0.0) << "q = " << q << ", h = " << h;
     }
   }
   std::visit(
@@ -248,12 +248,12 @@ TEST_P(KernelTest, EvaluatorMatchesSlowPath) {
         for (double h : {0.3, 1.0, 1.7})
           for (double q = 0.0; q < K::support + 0.5; q += 0.0371) {
             const double r = q * h;
-            EXPECT_EQ(ev.W(r, h), kernelW(k, r, h, d));
-            EXPECT_EQ(ev.dWdr(r, h), kernelDWdr(k, r, h, d));
+            EXPECT_EQ(ev.W(r, h), kernelW(k, r, h, d)) << "q = " << q << ", h = " << h;
+            EXPECT_EQ(ev.dWdr(r, h), kernelDWdr(k, r, h, d)) << "q = " << q << ", h = " << h;
             const double w = K::sigma(d) / std::pow(h, d) * K::f(r / h, d);
             const double g = K::sigma(d) / std::pow(h, d + 1) * K::dfdq(r / h, d);
-            EXPECT_NEAR(ev.W(r, h), w, 1e-14 * std::abs(w));
-            EXPECT_NEAR(ev.dWdr(r, h), g, 1e-14 * std::abs(g));
+            EXPECT_NEAR(ev.W(r, h), w, 1e-14 * std::abs(w)) << "q = " << q << ", h = " << h;
+            EXPECT_NEAR(ev.dWdr(r, h), g, 1e-14 * std::abs(g)) << "q = " << q << ", h = " << h;
           }
       },
       k);
@@ -294,8 +294,8 @@ TEST(KernelNames, RoundTrip) {
   EXPECT_EQ(kernelNames(), expected);
   for (std::size_t i = 0; i < expected.size(); ++i) {
     const AnyKernel k = kernelFromName(expected[i]);
-    EXPECT_EQ(k.index(), i);
-    EXPECT_EQ(kernelName(k), expected[i]);
+    EXPECT_EQ(k.index(), i) << expected[i];
+    EXPECT_EQ(kernelName(k), expected[i]) << "index " << i;
   }
   EXPECT_EQ(kernelSupport(GaussianKernel{}), 3.0);
   for (const AnyKernel k : {AnyKernel(CubicSplineKernel{}), AnyKernel(QuarticKernel{}), AnyKernel(SpikyKernel{}),

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <random>
 
+#include "particle_message.hpp"
 #include "sph/neighbours/NeighbourList.hpp"
 
 using namespace sph;
@@ -63,13 +64,13 @@ TEST_P(NeighbourSearch, CellListMatchesBruteForce) {
   EXPECT_GT(brute.pairCount(), owned);  // the test is not vacuous: particles have neighbours
   for (std::size_t i = 0; i < owned; ++i) {
     const auto a = listOf(p, cells, i), b = listOf(p, brute, i);
-    ASSERT_EQ(a.size(), b.size()) << "particle " << i;
+    ASSERT_EQ(a.size(), b.size()) << sphtest::particle(p.id[i], p.pos[i]);
     for (std::size_t k = 0; k < a.size(); ++k) {
-      EXPECT_EQ(std::get<0>(a[k]), std::get<0>(b[k]));
-      EXPECT_EQ(std::get<1>(a[k]), std::get<1>(b[k]));
-      EXPECT_EQ(std::get<2>(a[k]), std::get<2>(b[k]));
+      EXPECT_EQ(std::get<0>(a[k]), std::get<0>(b[k])) << sphtest::particle(p.id[i], p.pos[i]) << ", neighbour " << k;
+      EXPECT_EQ(std::get<1>(a[k]), std::get<1>(b[k])) << sphtest::particle(p.id[i], p.pos[i]) << ", neighbour " << k;
+      EXPECT_EQ(std::get<2>(a[k]), std::get<2>(b[k])) << sphtest::particle(p.id[i], p.pos[i]) << ", neighbour " << k;
     }
-    EXPECT_EQ(cells.selfW[i], brute.selfW[i]);
+    EXPECT_EQ(cells.selfW[i], brute.selfW[i]) << sphtest::particle(p.id[i], p.pos[i]);
   }
 }
 
@@ -100,10 +101,11 @@ TEST(NeighbourSearch, OrderWithinListIsIndependentOfStorageOrder) {
   buildNeighbourList(b, kernels, grid, nb);
   for (std::size_t i = 0; i < a.size(); ++i) {
     const std::size_t j = perm.size() - 1 - i;  // b[j] is a[i]
-    ASSERT_EQ(na.offset[i + 1] - na.offset[i], nb.offset[j + 1] - nb.offset[j]);
+    ASSERT_EQ(na.offset[i + 1] - na.offset[i], nb.offset[j + 1] - nb.offset[j]) << sphtest::particle(a.id[i], a.pos[i]);
     for (std::size_t k = 0; k < na.offset[i + 1] - na.offset[i]; ++k) {
-      EXPECT_EQ(a.id[na.index[na.offset[i] + k]], b.id[nb.index[nb.offset[j] + k]]);
-      EXPECT_EQ(na.W[na.offset[i] + k], nb.W[nb.offset[j] + k]);
+      EXPECT_EQ(a.id[na.index[na.offset[i] + k]], b.id[nb.index[nb.offset[j] + k]])
+          << sphtest::particle(a.id[i], a.pos[i]) << ", neighbour " << k;
+      EXPECT_EQ(na.W[na.offset[i] + k], nb.W[nb.offset[j] + k]) << sphtest::particle(a.id[i], a.pos[i]) << ", neighbour " << k;
     }
   }
 }

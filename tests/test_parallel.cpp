@@ -9,6 +9,7 @@
 #include <cmath>
 #include <random>
 
+#include "particle_message.hpp"
 #include "sph/Simulation.hpp"
 
 using namespace sph;
@@ -166,7 +167,9 @@ TEST(Halo, HoldsEveryNeighbourOfTheOwnedParticles) {
     unsigned long long neededAll = 0, neededMine = needed;
     MPI_Allreduce(&neededMine, &neededAll, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
     EXPECT_GT(neededAll, 0u);
-    for (auto id : haloIds) EXPECT_FALSE(std::binary_search(ownIds.begin(), ownIds.end(), id));
+    for (auto id : haloIds)
+      EXPECT_FALSE(std::binary_search(ownIds.begin(), ownIds.end(), id))
+          << decomposition << ": particle id " << id << " is both owned and in the halo";
   }
 }
 
@@ -191,9 +194,9 @@ TEST(Migration, MovesEveryParticleToItsOwnerAndLosesNone) {
   const SlabDecomposition slabs(0, std::vector<double>(static_cast<std::size_t>(worldSize() - 1), 0.1));
   exchange.migrate(p, slabs);
   EXPECT_NO_THROW(exchange.checkCensus(p, before, "migration", 0));
-  for (std::size_t i = 0; i < p.nOwned; ++i) EXPECT_EQ(slabs.owner(p.pos[i]), worldRank());
+  for (std::size_t i = 0; i < p.nOwned; ++i) EXPECT_EQ(slabs.owner(p.pos[i]), worldRank()) << sphtest::particle(p.id[i], p.pos[i]);
   for (std::size_t i = 0; i < p.nOwned; ++i)  // fields travel with the particle
-    EXPECT_EQ(p.mass[i], 1.0 + static_cast<double>(p.id[i] % 100000ull));
+    EXPECT_EQ(p.mass[i], 1.0 + static_cast<double>(p.id[i] % 100000ull)) << sphtest::particle(p.id[i], p.pos[i]);
 }
 
 TEST(Migration, LostParticleIsCaughtOnEveryRank) {
@@ -237,11 +240,11 @@ TEST(Periodic, UniformFlowStaysUniformAcrossThePeriodicEdges) {
   if (worldRank() != 0) return;
   ASSERT_EQ(g.id.size(), 200u);
   for (std::size_t i = 0; i < g.id.size(); ++i) {
-    EXPECT_NEAR(g.rho[i], rho0, 1e-12 * rho0);
-    EXPECT_NEAR(g.vel[i].x, 0.3, 1e-12);
-    EXPECT_NEAR(g.vel[i].y, 0.1, 1e-12);
-    EXPECT_GE(g.pos[i].x, 0.0);
-    EXPECT_LT(g.pos[i].x, 0.2);  // wrapped back into the box
+    EXPECT_NEAR(g.rho[i], rho0, 1e-12 * rho0) << sphtest::particle(g.id[i], g.pos[i]);
+    EXPECT_NEAR(g.vel[i].x, 0.3, 1e-12) << sphtest::particle(g.id[i], g.pos[i]);
+    EXPECT_NEAR(g.vel[i].y, 0.1, 1e-12) << sphtest::particle(g.id[i], g.pos[i]);
+    EXPECT_GE(g.pos[i].x, 0.0) << sphtest::particle(g.id[i], g.pos[i]);
+    EXPECT_LT(g.pos[i].x, 0.2) << sphtest::particle(g.id[i], g.pos[i]);  // wrapped back into the box
   }
 }
 
@@ -265,8 +268,8 @@ TEST(Reflective, GasAtRestInAMirrorBoxHasUniformDensity) {
   const GatheredParticles g = sim.gather();
   if (worldRank() != 0) return;
   for (std::size_t i = 0; i < g.id.size(); ++i) {
-    EXPECT_NEAR(g.rho[i], g.rho[0], 1e-12 * g.rho[0]);
-    EXPECT_LT(norm(g.vel[i]), 1e-12);
+    EXPECT_NEAR(g.rho[i], g.rho[0], 1e-12 * g.rho[0]) << sphtest::particle(g.id[i], g.pos[i]);
+    EXPECT_LT(norm(g.vel[i]), 1e-12) << sphtest::particle(g.id[i], g.pos[i]);
   }
 }
 
@@ -280,10 +283,10 @@ TEST(Reflective, FlowIntoTheWallsStaysInTheBox) {
   ASSERT_EQ(g.id.size(), 200u);
   double momentumX = 0.0;
   for (std::size_t i = 0; i < g.id.size(); ++i) {
-    EXPECT_GE(g.pos[i].x, 0.0);
-    EXPECT_LE(g.pos[i].x, 0.2);
-    EXPECT_GE(g.pos[i].y, 0.0);
-    EXPECT_LE(g.pos[i].y, 0.1);
+    EXPECT_GE(g.pos[i].x, 0.0) << sphtest::particle(g.id[i], g.pos[i]);
+    EXPECT_LE(g.pos[i].x, 0.2) << sphtest::particle(g.id[i], g.pos[i]);
+    EXPECT_GE(g.pos[i].y, 0.0) << sphtest::particle(g.id[i], g.pos[i]);
+    EXPECT_LE(g.pos[i].y, 0.1) << sphtest::particle(g.id[i], g.pos[i]);
     momentumX += g.mass[i] * g.vel[i].x;
   }
   // The gas ran into the x = 0.2 wall at 0.3 m/s and was pushed back: its x momentum fell.

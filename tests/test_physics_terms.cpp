@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "particle_message.hpp"
 #include "sph/neighbours/NeighbourList.hpp"
 #include "sph/physics/BodyForces.hpp"
 #include "sph/physics/HydroTerms.hpp"
@@ -79,9 +80,9 @@ TEST(BoundaryForce, MatchesTheFormulaAndIsRepulsive) {
     const double r = f * r0;
     const double expected = d * (std::pow(r0 / r, 12) - std::pow(r0 / r, 4)) / (r * r) * r;
     const Vec3 a = lj.acceleration(xij);
-    EXPECT_NEAR(a.y, expected, 1e-12 * expected);
-    EXPECT_GT(a.y, 0.0);  // pushes the fluid away from the wall
-    EXPECT_EQ(a.x, 0.0);
+    EXPECT_NEAR(a.y, expected, 1e-12 * expected) << "r = " << f << " r0";
+    EXPECT_GT(a.y, 0.0) << "r = " << f << " r0";  // pushes the fluid away from the wall
+    EXPECT_EQ(a.x, 0.0) << "r = " << f << " r0";
   }
   EXPECT_EQ(norm(lj.acceleration(Vec3{r0, 0, 0})), 0.0);       // zero at r0
   EXPECT_EQ(norm(lj.acceleration(Vec3{0, 2 * r0, 0})), 0.0);   // and beyond
@@ -93,8 +94,8 @@ TEST(BoundaryForce, StaysFiniteAsTheDistanceVanishes) {
   const Vec3 atClamp = lj.acceleration(Vec3{0.1 * r0, 0, 0});
   for (double f : {1e-2, 1e-5, 1e-12}) {
     const Vec3 a = lj.acceleration(Vec3{f * r0, 0, 0});
-    EXPECT_TRUE(std::isfinite(a.x));
-    EXPECT_LE(std::fabs(a.x), std::fabs(atClamp.x) * (1 + 1e-12));  // clamped, never larger
+    EXPECT_TRUE(std::isfinite(a.x)) << "r = " << f << " r0";
+    EXPECT_LE(std::fabs(a.x), std::fabs(atClamp.x) * (1 + 1e-12)) << "r = " << f << " r0";  // clamped, never larger
   }
   EXPECT_EQ(norm(lj.acceleration(Vec3{0, 0, 0})), 0.0);  // coincident: no direction, no force
 }
@@ -145,7 +146,7 @@ TEST_P(ViscosityLaplacian, QuadraticShearGivesNuTimesTheLaplacian) {
     // The strain-rate form nests two kernel sums (reach 2 x 2h = 8 dx): stay 9 dx inside.
     if (!interior(p.pos[i], 9 * dx, n * dx - 9 * dx)) continue;
     worst = std::max(worst, std::fabs(p.accel[i].x - expected) / expected);
-    EXPECT_NEAR(p.accel[i].y, 0.0, 0.01 * expected);  // zero analytically; residue below the x error
+    EXPECT_NEAR(p.accel[i].y, 0.0, 0.01 * expected) << sphtest::particle(p.id[i], p.pos[i]);  // zero analytically; residue below the x error
     ++checked;
   }
   EXPECT_GT(checked, 500);
@@ -166,8 +167,11 @@ TEST(ContinuityDensity, UniformExpansionGivesMinusRhoDivergence) {
   ContinuityDensity term;
   PhysicsContext ctx{p, nl, s};
   term.compute(ctx);
-  for (std::size_t i = 0; i < p.nOwned; ++i)
-    if (interior(p.pos[i], 5 * dx, n * dx - 5 * dx)) EXPECT_NEAR(p.drhodt[i], -rho * 2 * alpha, 0.005 * rho * 2 * alpha);
+  for (std::size_t i = 0; i < p.nOwned; ++i) {
+    if (interior(p.pos[i], 5 * dx, n * dx - 5 * dx)) {
+      EXPECT_NEAR(p.drhodt[i], -rho * 2 * alpha, 0.005 * rho * 2 * alpha) << sphtest::particle(p.id[i], p.pos[i]);
+    }
+  }
 }
 
 TEST(Xsph, UniformFlowNeedsNoCorrection) {
@@ -177,7 +181,7 @@ TEST(Xsph, UniformFlowNeedsNoCorrection) {
   Xsph term(0.3, false);
   PhysicsContext ctx{p, nl, s};
   term.compute(ctx);
-  for (std::size_t i = 0; i < p.nOwned; ++i) EXPECT_EQ(norm(p.xsphVel[i]), 0.0);
+  for (std::size_t i = 0; i < p.nOwned; ++i) EXPECT_EQ(norm(p.xsphVel[i]), 0.0) << sphtest::particle(p.id[i], p.pos[i]);
   // A velocity jump is smoothed: the particle faster than its neighbours drifts slower.
   p.velPred[210] = p.vel[210] = Vec3{5e-3, -2e-3, 0};
   term.compute(ctx);
@@ -271,12 +275,15 @@ TEST(WallExtrapolation, WallPressureIsTheShepardMeanOfTheFluidsAndItsDensityFoll
       weight += weightWf;
     }
     if (weight == 0.0) {
-      EXPECT_NEAR(p.pressure[w], c2 * (p.rho[w] - m.restDensity), 1e-12);  // out of reach: own state
+      EXPECT_NEAR(p.pressure[w], c2 * (p.rho[w] - m.restDensity), 1e-12)
+          << sphtest::particle(p.id[w], p.pos[w]);  // out of reach: own state
       continue;
     }
     ++walls;
-    EXPECT_NEAR(p.pressure[w], sum / weight, 1e-12 * std::fabs(sum / weight) + 1e-15);
-    EXPECT_NEAR(p.rho[w], m.restDensity + p.pressure[w] / c2, 1e-9);  // inverse EOS (eq. 28)
+    EXPECT_NEAR(p.pressure[w], sum / weight, 1e-12 * std::fabs(sum / weight) + 1e-15)
+        << sphtest::particle(p.id[w], p.pos[w]);
+    EXPECT_NEAR(p.rho[w], m.restDensity + p.pressure[w] / c2, 1e-9)
+        << sphtest::particle(p.id[w], p.pos[w]);  // inverse EOS (eq. 28)
   }
   EXPECT_GT(walls, 16);
 }

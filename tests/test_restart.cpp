@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 
+#include "particle_message.hpp"
 #include "process_support.hpp"
 #include "sph/Simulation.hpp"
 #include "sph/io/Snapshot.hpp"
@@ -162,7 +163,8 @@ TEST(Failure, BlowUpStopsWithParticleAndFieldAndWritesTheLastGoodState) {
   if (worldRank() == 0) {
     const SnapshotContents good = readSnapshot(MPI_COMM_SELF, dir + "/snapshot_0001.h5");
     EXPECT_EQ(good.header.step, 0);  // the state before the failing step
-    for (double e : good.fluid.u) EXPECT_GT(e, 0.0);
+    const Particles& f = good.fluid;
+    for (std::size_t i = 0; i < f.size(); ++i) EXPECT_GT(f.u[i], 0.0) << sphtest::particle(f.id[i], f.pos[i]);
   }
 }
 

@@ -117,9 +117,9 @@ TEST(ExactRiemann, ProjectSodStarStateAndWaves) {
   EXPECT_NEAR(w2.rightHead - 0.5, w.rightHead, 1e-14);
   for (double x = -0.35; x < 0.35; x += 0.01) {
     const auto a = s.sample(x, 0.2), b = shifted.sample(x + 0.5, 0.2);
-    EXPECT_NEAR(a.rho, b.rho, 1e-12) << x;
-    EXPECT_NEAR(a.u, b.u, 1e-12) << x;
-    EXPECT_NEAR(a.p, b.p, 1e-12) << x;
+    EXPECT_NEAR(a.rho, b.rho, 1e-12) << "x = " << x;
+    EXPECT_NEAR(a.u, b.u, 1e-12) << "x = " << x;
+    EXPECT_NEAR(a.p, b.p, 1e-12) << "x = " << x;
   }
 }
 
@@ -169,8 +169,8 @@ TEST(ExactRiemann, ConservationOfSampledSolution) {
     const auto w1 = s.waves(1.0);  // t: the fastest wave has crossed 3/4 of its half-box
     const double t = std::min(0.75 * (x0 - a) / (x0 - w1.leftHead), 0.75 * (b - x0) / (w1.rightHead - x0));
     const auto w = s.waves(t);
-    ASSERT_GT(w.leftHead, a);
-    ASSERT_LT(w.rightHead, b);
+    ASSERT_GT(w.leftHead, a) << "case " << (&c - cases.data());
+    ASSERT_LT(w.rightHead, b) << "case " << (&c - cases.data());
     const Cons got = integrate(s, a, b, t);
     const Cons uL = conserved(c.l, c.g), uR = conserved(c.r, c.g);
     const Cons fL = flux(c.l, c.g), fR = flux(c.r, c.g);
@@ -178,7 +178,7 @@ TEST(ExactRiemann, ConservationOfSampledSolution) {
       const double initial = (x0 - a) * uL[m] + (b - x0) * uR[m];
       const double expected = initial + t * (fL[m] - fR[m]);
       const double scale = (b - a) * std::max(std::abs(uL[m]), std::abs(uR[m])) + 1.0;
-      EXPECT_NEAR(got[m], expected, 1e-12 * scale) << "component " << m << " gamma " << c.g;
+      EXPECT_NEAR(got[m], expected, 1e-12 * scale) << "case " << (&c - cases.data()) << ", component " << m << " gamma " << c.g;
     }
   }
   // Sod: the zero-flux statements directly.

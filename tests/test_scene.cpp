@@ -401,7 +401,9 @@ TEST_P(ValidScene, ParsesAndConstructs) {
     sph::Simulation sim(MPI_COMM_WORLD, tree, kNoOutput);
     EXPECT_GT(globalCount(sim), 0u);
     // a fixed step must be within the limit at the start; in adaptive mode time.dt is only a bound
-    if (sim.scene().time.mode == sph::TimeConfig::Mode::Fixed) EXPECT_LE(sim.scene().time.dt, sim.stabilityLimit().dt);
+    if (sim.scene().time.mode == sph::TimeConfig::Mode::Fixed) {
+      EXPECT_LE(sim.scene().time.dt, sim.stabilityLimit().dt);
+    }
   } catch (const std::exception& e) {
     FAIL() << path << ": " << e.what();
   }

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "particle_message.hpp"
 #include "sph/io/Snapshot.hpp"
 #include "sph/io/Xdmf.hpp"
 
@@ -89,15 +90,15 @@ void expectSet(const Particles& got, int set, const std::function<std::size_t(in
   for (int r = 0; r < commSize(); ++r) {
     for (std::size_t i = 0; i < count(r); ++i, ++k) {
       fillParticle(want, 0, first(r) + i, set);
-      ASSERT_EQ(got.id[k], want.id[0]) << "position " << k;
-      EXPECT_EQ(got.pos[k], want.pos[0]) << "id " << want.id[0];
-      EXPECT_EQ(got.vel[k], want.vel[0]) << "id " << want.id[0];
-      EXPECT_EQ(got.mass[k], want.mass[0]) << "id " << want.id[0];
-      EXPECT_EQ(got.rho[k], want.rho[0]) << "id " << want.id[0];
-      EXPECT_EQ(got.pressure[k], want.pressure[0]) << "id " << want.id[0];
-      EXPECT_EQ(got.u[k], want.u[0]) << "id " << want.id[0];
-      EXPECT_EQ(got.h[k], want.h[0]) << "id " << want.id[0];
-      EXPECT_EQ(got.material[k], want.material[0]) << "id " << want.id[0];
+      ASSERT_EQ(got.id[k], want.id[0]) << "position " << k << ", expected " << sphtest::particle(want.id[0], want.pos[0]);
+      EXPECT_EQ(got.pos[k], want.pos[0]) << sphtest::particle(want.id[0], want.pos[0]);
+      EXPECT_EQ(got.vel[k], want.vel[0]) << sphtest::particle(want.id[0], want.pos[0]);
+      EXPECT_EQ(got.mass[k], want.mass[0]) << sphtest::particle(want.id[0], want.pos[0]);
+      EXPECT_EQ(got.rho[k], want.rho[0]) << sphtest::particle(want.id[0], want.pos[0]);
+      EXPECT_EQ(got.pressure[k], want.pressure[0]) << sphtest::particle(want.id[0], want.pos[0]);
+      EXPECT_EQ(got.u[k], want.u[0]) << sphtest::particle(want.id[0], want.pos[0]);
+      EXPECT_EQ(got.h[k], want.h[0]) << sphtest::particle(want.id[0], want.pos[0]);
+      EXPECT_EQ(got.material[k], want.material[0]) << sphtest::particle(want.id[0], want.pos[0]);
     }
   }
 }

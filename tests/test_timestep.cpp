@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "particle_message.hpp"
 #include "sph/Simulation.hpp"
 
 using namespace sph;
@@ -92,7 +93,7 @@ TEST(TimeStep, AdaptiveStepIsTheCourantFactorTimesTheLimit) {
   for (int k = 0; k < 10; ++k) {
     const double limitBefore = sim.stabilityLimit().dt;
     sim.step();
-    EXPECT_NEAR(sim.currentDt(), 0.25 * limitBefore, 1e-14);
+    EXPECT_NEAR(sim.currentDt(), 0.25 * limitBefore, 1e-14) << "step " << k;
   }
 }
 
@@ -118,8 +119,8 @@ TEST(TimeStep, FixedStepPushedAboveTheLimitStopsBeforeBlowingUp) {
   ASSERT_TRUE(stopped);
   const Particles& p = sim.fluid();
   for (std::size_t i = 0; i < p.nOwned; ++i) {
-    ASSERT_TRUE(std::isfinite(p.u[i]) && p.u[i] > 0) << "particle " << p.id[i];
-    ASSERT_TRUE(std::isfinite(p.vel[i].x));
+    ASSERT_TRUE(std::isfinite(p.u[i]) && p.u[i] > 0) << sphtest::particle(p.id[i], p.pos[i]);
+    ASSERT_TRUE(std::isfinite(p.vel[i].x)) << sphtest::particle(p.id[i], p.pos[i]);
   }
 }
 
