@@ -12,6 +12,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SPH_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPH_WERROR "Treat compiler warnings as errors (switch off for compilers that warn differently)" ON)
+
+# The warning flags of every target of this project (library, executable, tests, benchmarks):
+# link sph_warnings PRIVATE to each new target.
+add_library(sph_warnings INTERFACE)
+target_compile_options(sph_warnings INTERFACE -Wall -Wextra $<$<BOOL:${SPH_WERROR}>:-Werror>)
 
 if(SPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -35,14 +41,34 @@ list(REMOVE_ITEM SPH_SOURCES ${CMAKE_SOURCE_DIR}/src/main.cpp)
 add_library(sphlib STATIC ${SPH_SOURCES})
 target_include_directories(sphlib PUBLIC ${CMAKE_SOURCE_DIR}/include ${HDF5_C_INCLUDE_DIRS} ${METIS_INCLUDE_DIR})
 target_compile_definitions(sphlib PUBLIC SPH_VERSION="${PROJECT_VERSION}" ${HDF5_C_DEFINITIONS})
-target_compile_options(sphlib PRIVATE -Wall -Wextra)
+target_link_libraries(sphlib PRIVATE sph_warnings)
 target_link_libraries(sphlib PUBLIC MPI::MPI_CXX ${HDF5_C_LIBRARIES} Eigen3::Eigen yaml-cpp ${METIS_LIBRARY})
 
 add_executable(sph src/main.cpp)
-target_link_libraries(sph PRIVATE sphlib)
+target_link_libraries(sph PRIVATE sphlib sph_warnings)
 
 if(SPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 add_subdirectory(benchmarks)
+
+# Every compiled target of this project must carry the warning flags: fail the configure step
+# when one does not link sph_warnings.
+function(sph_check_warnings dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    get_target_property(type ${target} TYPE)
+    if(type MATCHES "^(EXECUTABLE|STATIC_LIBRARY|SHARED_LIBRARY|MODULE_LIBRARY|OBJECT_LIBRARY)$")
+      get_target_property(libs ${target} LINK_LIBRARIES)
+      if(NOT "sph_warnings" IN_LIST libs)
+        message(FATAL_ERROR "target ${target} does not link sph_warnings (-Wall -Wextra -Werror)")
+      endif()
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(subdir IN LISTS subdirs)
+    sph_check_warnings(${subdir})
+  endforeach()
+endfunction()
+sph_check_warnings(${CMAKE_SOURCE_DIR})

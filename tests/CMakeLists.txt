@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 
 add_library(sph_test_main STATIC mpi_test_main.cpp)
 target_link_libraries(sph_test_main PUBLIC sphlib GTest::gtest)
+target_link_libraries(sph_test_main PRIVATE sph_warnings)
 
 set(SPH_MPIEXEC ${MPIEXEC_EXECUTABLE})
 set(SPH_MPI_FLAGS --oversubscribe)
@@ -14,7 +15,7 @@ function(sph_add_test name source)
     set(ARG_RANKS 1)
   endif()
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE sph_test_main)
+  target_link_libraries(${name} PRIVATE sph_test_main sph_warnings)
   target_compile_definitions(${name} PRIVATE SPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                                              SPH_BINARY="$<TARGET_FILE:sph>")
   add_dependencies(${name} sph)
