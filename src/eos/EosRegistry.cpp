@@ -10,6 +10,7 @@ namespace sph {
 EquationOfStateModelPtr makeIdealGasEos(const ParamNode& eos, const EosContext& context);
 EquationOfStateModelPtr makeMorrisEos(const ParamNode& eos, const EosContext& context);
 EquationOfStateModelPtr makeTaitEos(const ParamNode& eos, const EosContext& context);
+EquationOfStateModelPtr makeTillotsonEos(const ParamNode& eos, const EosContext& context);
 
 namespace {
 
@@ -23,6 +24,7 @@ const std::vector<EosEntry>& table() {
       {"ideal_gas", makeIdealGasEos},
       {"morris", makeMorrisEos},
       {"tait", makeTaitEos},
+      {"tillotson", makeTillotsonEos},
   };
   return entries;
 }
