@@ -30,9 +30,9 @@ using Q = Quantity;
 using H = HaloGroup;
 
 /// The core fields, in Field order. Snapshot datasets follow the GADGET/SWIFT names; the rates and
-/// the drift correction are written because a restart needs them to continue bit for bit.
-const std::array<FieldSpec, kFieldCount>& coreSpecs() {
-  static const std::array<FieldSpec, kFieldCount> table = {
+/// the drift correction are written because a restart needs them to continue bit for bit. A
+/// namespace-scope table (no guard on each lookup: fieldSpec is called once per field per loop).
+const std::array<FieldSpec, kFieldCount> kCoreSpecs = {
       spec("id", V::U64, 1, Q::Dimensionless, H::Kinematics, "ParticleIDs", true),
       spec("position", V::F64, 3, Q::Length, H::Kinematics, "Coordinates", true, ImageRule::Position),
       spec("velocity", V::F64, 3, Q::Velocity, H::Kinematics, "Velocities", true, ImageRule::Vector, true),
@@ -51,9 +51,7 @@ const std::array<FieldSpec, kFieldCount>& coreSpecs() {
       spec("density rate", V::F64, 1, Q::DensityRate, H::None, "DensityRates", true),
       spec("half-step density", V::F64, 1, Q::Density, H::None, "", false),
       spec("drift correction", V::F64, 3, Q::Velocity, H::None, "XsphVelocities", true),
-  };
-  return table;
-}
+};
 
 /// Fields every run holds: what the neighbour search, the kick-drift-kick step, the equation of
 /// state's outputs and the snapshots always need.
@@ -72,7 +70,7 @@ std::size_t bytesOf(ValueType t) {
 
 }  // namespace
 
-const FieldSpec& fieldSpec(Field field) { return coreSpecs()[static_cast<std::size_t>(field)]; }
+const FieldSpec& fieldSpec(Field field) { return kCoreSpecs[static_cast<std::size_t>(field)]; }
 
 int StateLayout::extraIndex(const std::string& name) const {
   for (std::size_t e = 0; e < extras.size(); ++e)

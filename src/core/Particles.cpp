@@ -52,6 +52,31 @@ void Particles::appendFrom(const Particles& src, std::size_t i) {
   }
 }
 
+void Particles::appendSelected(const Particles& src, const std::vector<std::uint32_t>& index) {
+  if (src.layout_ != layout_) {  // different layouts: field by field per particle, by name
+    for (std::uint32_t i : index) appendFrom(src, i);
+    return;
+  }
+  const std::size_t at = size();
+  resize(at + index.size());
+  for (int k = 0; k < kFieldCount; ++k) {
+    const Field f = static_cast<Field>(k);
+    if (!has(f)) continue;
+    visitCoreField(*this, f, [&](auto& column) {
+      using Column = std::decay_t<decltype(column)>;
+      visitCoreField(src, f, [&](const auto& from) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(from)>, Column>)
+          for (std::size_t n = 0; n < index.size(); ++n) column[at + n] = from[index[n]];
+      });
+    });
+  }
+  for (std::size_t e = 0; e < extra.size(); ++e) {
+    const std::size_t c = static_cast<std::size_t>(layout_->extras[e].components);
+    for (std::size_t n = 0; n < index.size(); ++n)
+      for (std::size_t a = 0; a < c; ++a) extra[e][(at + n) * c + a] = src.extra[e][index[n] * c + a];
+  }
+}
+
 void Particles::copyWithin(std::size_t from, std::size_t to) {
   forEachColumn(*this, [from, to](const FieldSpec& spec, auto& column) {
     using T = typename std::decay_t<decltype(column)>::value_type;

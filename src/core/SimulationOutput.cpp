@@ -56,7 +56,11 @@ void Simulation::writeSnapshotNow() {
   const std::string path = snapshotFileName(scene_.output.directory, snapshotIndex_);
   // Fluid particles go to /PartType0, boundary particles to /PartType1.
   Particles fluidOnly(fluid_.layoutPtr()), boundaryOnly(fluid_.layoutPtr());
-  for (std::size_t i = 0; i < fluid_.nOwned; ++i) (fluid_.isBoundary[i] ? boundaryOnly : fluidOnly).appendFrom(fluid_, i);
+  std::vector<std::uint32_t> fluidIndex, boundaryIndex;
+  for (std::size_t i = 0; i < fluid_.nOwned; ++i)
+    (fluid_.isBoundary[i] ? boundaryIndex : fluidIndex).push_back(static_cast<std::uint32_t>(i));
+  fluidOnly.appendSelected(fluid_, fluidIndex);
+  boundaryOnly.appendSelected(fluid_, boundaryIndex);
   fluidOnly.nOwned = fluidOnly.size();
   boundaryOnly.nOwned = boundaryOnly.size();
   try {
