@@ -61,10 +61,10 @@ const std::map<std::string, Factory>& factories() {
            if (m.eos->barotropic()) continue;
            if (extrapolate)
              p.fail("boundary_pressure", "'extrapolated' needs the morris or tait equation of state (material '" +
-                                             m.name + "' is an ideal gas)");
+                                             m.name + "' is " + m.eos->name() + ", whose pressure depends on e)");
            if (background != 0.0)
              p.fail("background_pressure", "applies to the morris and tait equations of state only (material '" +
-                                               m.name + "' is an ideal gas)");
+                                               m.name + "' is " + m.eos->name() + ", whose pressure depends on e)");
          }
          return std::make_unique<EquationOfState>(extrapolate, background);
        }},
