@@ -109,7 +109,9 @@ void Simulation::buildParticles(ParamNode root) {
     if (fluid_.has(Field::HalfStepDensity)) fluid_.rhoHalf[i] = all.rho[k];
     fluid_.material[i] = all.material[k];
     fluid_.isBoundary[i] = all.isBoundary[k];
-    if (scene_.smoothing.mode == SmoothingLengthConfig::Mode::Constant || scene_.smoothing.value > 0)
+    if (all.h[k] > 0)
+      fluid_.h[i] = all.h[k];  // set by the builder (the smoothing lengths of an initial-condition file)
+    else if (scene_.smoothing.mode == SmoothingLengthConfig::Mode::Constant || scene_.smoothing.value > 0)
       fluid_.h[i] = scene_.smoothing.value;
     else
       fluid_.h[i] = scene_.smoothing.eta * std::pow(all.mass[k] / all.rho[k], 1.0 / d);

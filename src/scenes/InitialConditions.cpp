@@ -10,7 +10,7 @@ namespace sph {
 
 void InitialParticles::add(const Vec3& x, const Vec3& v, double m, double density, double energy, int mat,
                            bool boundary) {
-  pos.push_back(x); vel.push_back(v); mass.push_back(m); rho.push_back(density); u.push_back(energy);
+  pos.push_back(x); vel.push_back(v); mass.push_back(m); rho.push_back(density); u.push_back(energy); h.push_back(0.0);
   material.push_back(mat); isBoundary.push_back(boundary ? 1 : 0);
 }
 
@@ -18,6 +18,7 @@ namespace {
 
 const std::map<std::string, SceneBuilder>& registry() {
   static const std::map<std::string, SceneBuilder> builders = {
+      {"file", buildFromFile},
       {"lattices", buildLattices},
   };
   return builders;

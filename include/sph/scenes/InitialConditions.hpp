@@ -16,6 +16,7 @@ namespace sph {
 struct InitialParticles {
   std::vector<Vec3> pos, vel;
   std::vector<double> mass, rho, u;
+  std::vector<double> h;  ///< initial smoothing length; 0 (what add() puts): the scene's rule
   std::vector<std::int32_t> material;
   std::vector<std::uint8_t> isBoundary;
   std::size_t size() const { return pos.size(); }
@@ -42,5 +43,9 @@ void applyMaterialRegions(const ParamNode& list, const SceneConfig& scene, Initi
 
 /// The `lattices` builder: a list of regular lattices, each filling a box with one material.
 InitialParticles buildLattices(const ParamNode& section, const SceneConfig& scene);
+
+/// The `file` builder (FileInitialConditions.cpp): the particles of a SWIFT/GADGET-layout HDF5 file
+/// (/PartType0 fluid, /PartType1 boundary particles), e.g. a relaxed glass or one of our snapshots.
+InitialParticles buildFromFile(const ParamNode& section, const SceneConfig& scene);
 
 }  // namespace sph
