@@ -44,6 +44,7 @@ sph_add_test(test_steady_state test_steady_state.cpp RANKS 1 2)
 sph_add_test(test_implicit_viscosity test_implicit_viscosity.cpp RANKS 1 2)
 sph_add_test(test_conductivity test_conductivity.cpp RANKS 1 2)
 sph_add_test(test_eos test_eos.cpp RANKS 1)
+sph_add_test(test_initial_conditions_file test_initial_conditions_file.cpp RANKS 1 2)
 
 # The Python package python/sph, found through PYTHONPATH (no pip install needed); each test exits 77
 # (skipped) without numpy/h5py. python_cavity_reference: the cavity reference solution;
@@ -58,8 +59,11 @@ if(Python3_Interpreter_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_riemann.py)
   add_test(NAME python_kernel_density
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_kernel_density.py $<TARGET_FILE:sph>)
-  set_tests_properties(python_cavity_reference python_riemann python_kernel_density PROPERTIES
+  # python_ic_file: a scene whose initial conditions are a file written by h5py runs (build/sph).
+  add_test(NAME python_ic_file
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_ic_file.py $<TARGET_FILE:sph>)
+  set_tests_properties(python_cavity_reference python_riemann python_kernel_density python_ic_file PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${SPH_PYTHON_ENV}")
-  set_tests_properties(python_kernel_density PROPERTIES
+  set_tests_properties(python_kernel_density python_ic_file PROPERTIES
     ENVIRONMENT "${SPH_PYTHON_ENV};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()

@@ -175,12 +175,13 @@ void BoundaryForce::compute(PhysicsContext& ctx) {
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     if (p.isBoundary[i]) continue;
     Vec3 a;
-    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
-      const std::uint32_t j = pair.j;
-      if (!p.isBoundary[j]) return;
+    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+      const std::uint32_t j = nl.index[k];
+      if (!p.isBoundary[j]) continue;  // fluid-boundary pairs only: test before building the pair
+      const PairView pair = pairView(p, nl, i, k);
       const Vec3& xij = pair.xij;
       const double r2 = pair.r2;
-      if (r2 >= r0_ * r0_) return;
+      if (r2 >= r0_ * r0_) continue;
       if (r2 < rMin_ * rMin_) {
         ++clamped_;
         if (!warned_) {
@@ -192,7 +193,7 @@ void BoundaryForce::compute(PhysicsContext& ctx) {
         }
       }
       a += acceleration(xij);
-    });
+    }
     p.accel[i] += a;
     accelMagnitude_[i] = norm(a);
   }

@@ -33,8 +33,17 @@ struct PairView {
   Vec3 gradW() const { return G * xij; }
 };
 
+/// The pair view of neighbour entry k of owned particle i (for loops that skip most entries
+/// before they need the pair, e.g. on the boundary flag: the skipped ones cost no arithmetic).
+inline PairView pairView(const Particles& p, const NeighbourList& nl, std::size_t i, std::size_t k) {
+  const std::uint32_t j = nl.index[k];
+  const Vec3 xij = p.pos[i] - p.pos[j];
+  return PairView{k, j, xij, norm2(xij), pairSmoothingLength(p.h[i], p.h[j]), nl.W[k], nl.G[k]};
+}
+
 /// Calls visit(pair) for every neighbour j of owned particle i, in the list's (deterministic) order.
-/// Inlined: the quantities a term does not use are never computed.
+/// Inlined, but the pair is built before `visit` runs: a loop that skips most pairs on a flag of j
+/// should test the flag first and call pairView.
 template <class Visit>
 inline void forEachNeighbour(const Particles& p, const NeighbourList& nl, std::size_t i, Visit&& visit) {
   const Vec3 xi = p.pos[i];
