@@ -115,8 +115,10 @@ def figures(out, rows, fits, seed):
     fig, ax = plt.subplots(figsize=(6.4, 4.6))
     ax.errorbar(x, v * 1e3, yerr=sd * 1e3, fmt="o", color="C0", ecolor="k", capsize=4, label="SPH (error bar: std over sinking phase)")
     xs = np.linspace(0.0, x.max() * 1.05, 200)
+    # the fit in the axis' unit: v [mm/s] = A [mm/s (Pa s)^0.5] (1/mu)^0.5 + B [mm/s]
     ax.plot(xs, (seed["a"] + seed["b"] * xs) * 1e3, "C3-",
-            label=f"best fit v = {seed['b']:.3g} (1/mu)^0.5 {seed['a']:+.2g} m/s  (R² = {seed['r2']:.3f})")
+            label=f"best fit v = {seed['b'] * 1e3:.3g} mm/s (Pa s)$^{{0.5}}$ $(1/\\mu)^{{0.5}}$ "
+                  f"{seed['a'] * 1e3:+.2g} mm/s  (R² = {seed['r2']:.3f})")
     for xi, vi, m in zip(x, v, mu):
         if xi > 5.0:
             ax.annotate(f"mu = {m:g}", (xi, vi * 1e3), textcoords="offset points", xytext=(-8, 8), ha="right", fontsize=8)
@@ -135,6 +137,8 @@ def figures(out, rows, fits, seed):
             ins.annotate(f"mu = {m:g}", (xi, vi), xytext=(xi + 0.04 * x[small].max(), top * (0.88 - 0.16 * k)),
                          fontsize=7, arrowprops=dict(arrowstyle="-", lw=0.5, color="0.4"))
         ins.set_title("zoom, mu >= %g Pa s" % mu[small].min(), fontsize=8)
+        ins.set_xlabel(r"$(1/\mu)^{0.5}$ [(Pa s)$^{-0.5}$]", fontsize=7, labelpad=1)
+        ins.set_ylabel("max velocity [mm/s]", fontsize=7, labelpad=1)
         ins.tick_params(labelsize=7)
         ins.grid(alpha=0.3)
     ax.set_xlabel(r"$(1/\mu)^{0.5}$  [(Pa s)$^{-0.5}$]")
@@ -164,14 +168,18 @@ def figures(out, rows, fits, seed):
     low = fits["fit_low_re"][1]
     anchor = fits["fit_low_re_relaxed"][2] or fits["fit_low_re"][2] or rows
     rel = fits["fit_low_re_relaxed"][1]
-    if rel["n"] >= 2:
+    # The relaxed low-Re fit is drawn only when it is over other runs than the low-Re fit (when every
+    # low-Re run relaxed its pressure the two are one fit, listed once).
+    same = [r["mu"] for r in fits["fit_low_re_relaxed"][2]] == [r["mu"] for r in fits["fit_low_re"][2]]
+    if rel["n"] >= 2 and not same:
         ax.plot(ms, 10 ** (rel["a"] + rel["b"] * np.log10(ms)), "C0-", lw=0.8, alpha=0.7,
                 label=f"fit, Re < {RE_LOW:g}, relaxed: slope {rel['b']:.3f} ± {rel['se_b']:.3f}")
     m0 = 10 ** np.mean([math.log10(r["mu"]) for r in anchor])
     v0 = 10 ** np.mean([math.log10(r["v"]) for r in anchor])
     if low["n"] >= 2:
         ax.plot(ms, 10 ** (low["a"] + low["b"] * np.log10(ms)), "C2-", lw=1.2,
-                label=f"fit, Re < {RE_LOW:g}: slope {low['b']:.3f} ± {low['se_b']:.3f}")
+                label=f"fit, Re < {RE_LOW:g}" + (" (all pressure-relaxed)" if same else "")
+                      + f": slope {low['b']:.3f} ± {low['se_b']:.3f}")
     ax.plot(ms, v0 * (ms / m0) ** -1.0, "C2:", lw=1.5, label="Stokes slope -1 (through the relaxed low-Re runs)")
     ax.plot(ms, v0 * (ms / m0) ** -0.5, "C3--", lw=1.2, label="seed slope -1/2")
     ax.set_xscale("log")

@@ -4,7 +4,7 @@ usage: python3 -m sph.plot_blob RUN_DIR [--out FIG.png] [--rows N] [--snapshots 
 
 Left column: particles coloured by material (blob green, fluid blue, walls red). Right column: fluid and
 blob particles coloured by the vertical velocity v_y (diverging colormap, limits symmetric about 0 for
-each row, colorbar in m/s, mm/s, um/s or nm/s to suit the row; walls grey); the blob outline (its particles) is drawn on top, so the
+each row; one unit for the whole figure, m/s, mm/s, um/s or nm/s to suit the fastest row; walls grey); the blob outline (its particles) is drawn on top, so the
 down-flow in the blob and the counter-flow around it show. Rows: N snapshots evenly spread over the run
 (default 5), or the given snapshot numbers.
 """
@@ -65,8 +65,12 @@ def main():
         for line in open(used):
             if "name: fluid" in line and "viscosity:" in line:
                 mu = f'{float(line.split("viscosity:")[1].split(",")[0]):g}'
-    for row, path in enumerate(chosen):
-        s = read_snapshot(path)
+    snaps = [read_snapshot(path) for path in chosen]
+    # One velocity unit for the figure, chosen by the fastest row (each row keeps its own limits).
+    vtop = max(float(np.max(np.abs(s.vel[:, 1]))) for s in snaps)
+    scale, unit = next(((f, u) for f, u in ((1.0, "m/s"), (1e3, "mm/s"), (1e6, "µm/s"), (1e9, "nm/s"))
+                        if vtop * f >= 1.0), (1e9, "nm/s"))
+    for row, (path, s) in enumerate(zip(chosen, snaps)):
         b = read_boundary(path)
         x, y = s.pos[:, 0] * 1e3, s.pos[:, 1] * 1e3
         bx, by = b.pos[:, 0] * 1e3, b.pos[:, 1] * 1e3
@@ -78,10 +82,8 @@ def main():
         yc = y[blob].mean() if blob.any() else float("nan")
         ax.set_title(f"t = {s.time:.4g} s   (blob centroid y = {yc:.3f} mm)", fontsize=9)
         vmax = float(np.max(np.abs(s.vel[:, 1])))
-        scale, unit = next(((f, u) for f, u in ((1.0, "m/s"), (1e3, "mm/s"), (1e6, "µm/s"), (1e9, "nm/s"))
-                            if vmax * f >= 1.0), (1e9, "nm/s"))
         vy = s.vel[:, 1] * scale
-        lim = vmax * scale or 1.0
+        lim = vmax * scale or vtop * scale or 1.0
         ax = axes[row, 1]
         ax.scatter(bx, by, s=size, c="0.75", marker="s", linewidths=0)
         sc = ax.scatter(x, y, s=size, c=vy, cmap="RdBu_r", vmin=-lim, vmax=lim, linewidths=0)
