@@ -31,6 +31,7 @@ endfunction()
 sph_add_test(test_kernels test_kernels.cpp RANKS 1)
 sph_add_test(test_riemann test_riemann.cpp RANKS 1)
 sph_add_test(test_snapshot test_snapshot.cpp RANKS 1 2)
+sph_add_test(test_snapshot_format test_snapshot_format.cpp RANKS 1 2)
 sph_add_test(test_scene test_scene.cpp RANKS 1 2)
 sph_add_test(test_neighbours test_neighbours.cpp RANKS 1)
 sph_add_test(test_parallel test_parallel.cpp RANKS 2 3 4)
@@ -66,4 +67,14 @@ if(Python3_Interpreter_FOUND)
     SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${SPH_PYTHON_ENV}")
   set_tests_properties(python_kernel_density python_ic_file PROPERTIES
     ENVIRONMENT "${SPH_PYTHON_ENV};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
+# python_ecosystem: swiftsimio and yt open the solver's 1D, 2D and 3D snapshots unchanged (densities
+# with their units and values, a yt particle plot and a 3D SlicePlot); exits 77 (skipped, saying
+# why) without swiftsimio or yt (bash tools/install_deps.sh --python installs them).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME python_ecosystem
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_ecosystem.py $<TARGET_FILE:sph>)
+  set_tests_properties(python_ecosystem PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()

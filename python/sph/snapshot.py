@@ -41,7 +41,7 @@ class Snapshot:
     kernel: str
     scene: str
     header: dict          # every /Header attribute
-    units: dict           # /Units attributes: Length, Mass, Time
+    units: dict           # unit names Length, Mass, Time (and the cgs factors of /Units, e.g. "Unit length in cgs (U_L)")
     dataset_units: dict   # dataset name (of the group read) -> its "Units" attribute
     ids: np.ndarray
     pos: np.ndarray       # (N, 3)
@@ -90,15 +90,30 @@ def read_snapshot(path, part_type="PartType0"):
         a = np.asarray(data[name], dtype=float)
         return a.reshape(len(ids), -1) if a.ndim == 1 else a
 
+    # SWIFT layout (README, 'Snapshot layout'): Coordinates lie in [0, BoxSize), the solver's frame is
+    # Coordinates + CoordinateOffset (exactly SolverCoordinates where the file has them); Dimension
+    # is 3 there and SolverDimension the scene's. Older files: Coordinates in the solver's frame.
+    if "SolverCoordinates" in data:
+        pos = vec("SolverCoordinates")
+    else:
+        pos = vec("Coordinates")
+        offset = np.asarray(header.get("CoordinateOffset", np.zeros(3)), dtype=float).ravel()
+        if np.any(offset != 0.0):
+            pos = pos + offset[:pos.shape[1]]
+    dim_key = "SolverDimension" if "SolverDimension" in header else "Dimension"
+    if "LengthUnit" in header:
+        units = {"Length": _text(header["LengthUnit"]), "Mass": _text(header["MassUnit"]),
+                 "Time": _text(header["TimeUnit"]), **units}
+
     return Snapshot(
         path=str(path),
         time=float(np.asarray(header.get("Time", 0.0)).ravel()[0]),
         step=int(np.asarray(header.get("Step", 0)).ravel()[0]),
-        dimension=int(np.asarray(header.get("Dimension", 1)).ravel()[0]),
+        dimension=int(np.asarray(header.get(dim_key, 1)).ravel()[0]),
         kernel=_text(header.get("Kernel", "")),
         scene=_text(header.get("Scene", "")),
         header=header, units=units, dataset_units=dunits,
-        ids=ids[order], pos=vec("Coordinates"), vel=vec("Velocities"),
+        ids=ids[order], pos=pos, vel=vec("Velocities"),
         mass=np.asarray(data["Masses"], dtype=float), rho=np.asarray(data["Densities"], dtype=float),
         pressure=np.asarray(data["Pressures"], dtype=float),
         # written only when the run evolves or reads e (not for barotropic fluids): zeros then

@@ -44,7 +44,7 @@ void Simulation::writeSnapshotNow() {
   header.extraAttributes.push_back({"RestartStabilityLimit", {limit_.dt}});
   header.extraAttributes.push_back({"RestartSmallestLimit", {minLimit_.dt}});
   header.extraAttributes.push_back({"RestartNextOutputTime", {nextOutputTime_}});
-  header.extraAttributes.push_back({"RestartSnapshotIndex", {static_cast<double>(snapshotIndex_)}});
+  header.integerAttributes.push_back({"RestartSnapshotIndex", snapshotIndex_});
   if (scene_.riemann.enabled) {
     const auto& r = scene_.riemann;
     header.extraAttributes.push_back({"RiemannLeft", {r.rhoL, r.uL, r.pL}});

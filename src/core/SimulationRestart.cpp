@@ -19,6 +19,8 @@ volatile std::sig_atomic_t gStopSignal = 0;
 double extra(const SnapshotHeader& h, const std::string& name, const std::string& file) {
   for (const auto& [key, values] : h.extraAttributes)
     if (key == name && !values.empty()) return values.front();
+  for (const auto& [key, value] : h.integerAttributes)  // RestartSnapshotIndex (a double in older files)
+    if (key == name) return static_cast<double>(value);
   throw SceneError("snapshot '" + file + "' lacks the restart attribute /Header/" + name +
                    " (it was not written by this solver's run loop)");
 }

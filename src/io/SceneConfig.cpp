@@ -69,9 +69,15 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
 
   if (root.has("units")) {
     const ParamNode units = root.child("units");
-    cfg.units.length = units.get<std::string>("length", "m");
-    cfg.units.mass = units.get<std::string>("mass", "kg");
-    cfg.units.time = units.get<std::string>("time", "s");
+    // Known names only (Units.hpp, README 'units'): each has its cgs factor for the snapshots.
+    auto names = [](const std::vector<UnitName>& known) {
+      std::vector<std::string> out;
+      for (const UnitName& u : known) out.push_back(u.name);
+      return out;
+    };
+    cfg.units.length = units.choice("length", "m", names(knownLengthUnits()));
+    cfg.units.mass = units.choice("mass", "kg", names(knownMassUnits()));
+    cfg.units.time = units.choice("time", "s", names(knownTimeUnits()));
   }
 
   const ParamNode materials = root.child("materials");

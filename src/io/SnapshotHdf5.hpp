@@ -16,8 +16,19 @@ namespace snapshot_hdf5 {
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed doubles");
 
 inline const char* const kGroupNames[2] = {"/PartType0", "/PartType1"};
-inline const char* const kStandardAttrs[] = {"Time", "Step", "Dimension", "NumPart_Total", "BoxSize",
-                                      "BoxMin", "Scene", "CodeVersion", "Kernel"};
+/// The /Header attributes the writer sets itself (the SWIFT/GADGET ones and this solver's); the
+/// reader skips them when it collects the extra attributes, and extras may not take these names.
+inline const char* const kStandardAttrs[] = {
+    "Time", "Step", "Dimension", "SolverDimension", "NumPart_Total", "NumPart_ThisFile", "NumPart_Total_HighWord", "MassTable",
+    "BoxSize", "BoxMin", "DomainMin", "DomainSize", "CoordinateOffset", "Redshift", "Scale-factor",
+    "NumFilesPerSnapshot", "Flag_Entropy_ICs", "Flag_Sfr", "Flag_Cooling", "Flag_Feedback", "Flag_StellarAge",
+    "Flag_Metals", "Flag_DoublePrecision", "Code", "RunName", "OutputType", "Scene", "CodeVersion", "Kernel",
+    "LengthUnit", "MassUnit", "TimeUnit"};
+/// SWIFT has 7 particle types (GADGET 6): NumPart_* and MassTable have this many entries.
+inline constexpr int kParticleTypes = 7;
+/// The exact solver-frame positions, written beside the shifted Coordinates only when
+/// Coordinates + CoordinateOffset would not give them back bit for bit.
+inline const char* const kSolverCoordinates = "SolverCoordinates";
 
 /// One field of a particle set that has a snapshot dataset: its declaration and its contiguous data.
 struct DatasetColumn {
@@ -56,21 +67,26 @@ inline hid_t fileType(ValueType t) {
   return H5T_IEEE_F64LE;
 }
 
-/// The unit string of a quantity in the snapshot's unit system.
-inline std::string quantityUnits(const SnapshotHeader& h, Quantity q) {
+/// The powers of length, mass and time of a quantity in `dim` dimensions.
+inline Dimensions quantityDimensions(Quantity q, int dim) {
   switch (q) {
-    case Quantity::Length: return h.units.length;
-    case Quantity::Mass: return h.units.mass;
-    case Quantity::Velocity: return h.units.velocity();
-    case Quantity::Acceleration: return h.units.acceleration();
-    case Quantity::Density: return h.units.density(h.dimension);
-    case Quantity::Pressure: return h.units.pressure(h.dimension);
-    case Quantity::SpecificEnergy: return h.units.specificEnergy();
-    case Quantity::SpecificEnergyRate: return h.units.specificEnergy() + "/" + h.units.time;
-    case Quantity::DensityRate: return h.units.density(h.dimension) + "/" + h.units.time;
+    case Quantity::Length: return {1, 0, 0};
+    case Quantity::Mass: return {0, 1, 0};
+    case Quantity::Velocity: return {1, 0, -1};
+    case Quantity::Acceleration: return {1, 0, -2};
+    case Quantity::Density: return UnitSystem::densityDims(dim);
+    case Quantity::Pressure: return UnitSystem::pressureDims(dim);
+    case Quantity::SpecificEnergy: return {2, 0, -2};
+    case Quantity::SpecificEnergyRate: return {2, 0, -3};
+    case Quantity::DensityRate: return {-dim, 1, -1};
     case Quantity::Dimensionless: break;
   }
-  return "dimensionless";
+  return {};
+}
+
+/// The unit string of a quantity in the snapshot's unit system (simplified: "kg/s^2", "m/s").
+inline std::string quantityUnits(const SnapshotHeader& h, Quantity q) {
+  return h.units.format(quantityDimensions(q, h.dimension));
 }
 
 /// Suppresses HDF5's automatic error-stack printing for its lifetime (errors become exceptions).

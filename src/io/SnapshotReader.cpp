@@ -67,7 +67,7 @@ herr_t collectName(hid_t, const char* name, const H5A_info_t*, void* out) {
 /// fields every run writes, and, with `strict`, for every field a restart needs; other missing
 /// datasets leave their field zero. The names of the datasets read go to `found`.
 void readGroup(const Checker& c, hid_t file, const char* groupName, std::uint64_t n, Particles& p, bool strict,
-               std::vector<std::string>& found) {
+               std::vector<std::string>& found, const double offset[3]) {
   p.resize(static_cast<std::size_t>(n));
   p.nOwned = p.size();
   if (H5Lexists(file, groupName + 1, H5P_DEFAULT) <= 0) {
@@ -106,6 +106,23 @@ void readGroup(const Checker& c, hid_t file, const char* groupName, std::uint64_
            "read dataset " + what + " (file truncated or corrupt?)");
     found.push_back(f.dataset);
   }
+  // Back to the solver's frame: the exact positions where the writer kept them, else the shift undone.
+  if (n == 0) return;
+  const std::string solver = std::string(groupName) + "/" + kSolverCoordinates;
+  if (H5Lexists(g.get(), kSolverCoordinates, H5P_DEFAULT) > 0) {
+    Handle d = c.make(H5Dopen2(g.get(), kSolverCoordinates, H5P_DEFAULT), H5Dclose, "open dataset " + solver);
+    Handle space = c.make(H5Dget_space(d.get()), H5Sclose, "get dataspace of " + solver);
+    hsize_t dims[2] = {0, 0};
+    if (H5Sget_simple_extent_ndims(space.get()) != 2 || (H5Sget_simple_extent_dims(space.get(), dims, nullptr), dims[0] != n) ||
+        dims[1] != 3)
+      c.fail("wrong shape: " + solver + ", expected " + std::to_string(n) + " x 3");
+    c.ok(H5Dread(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.pos.data()),
+         "read dataset " + solver + " (file truncated or corrupt?)");
+    return;
+  }
+  for (Vec3& x : p.pos)
+    for (int a = 0; a < 3; ++a)
+      if (offset[a] != 0.0) x[a] += offset[a];
 }
 
 SnapshotContents readFile(const std::string& path, const std::shared_ptr<const StateLayout>& layout, bool strict) {
@@ -120,19 +137,37 @@ SnapshotContents readFile(const std::string& path, const std::shared_ptr<const S
   if (H5Lexists(file.get(), "Header", H5P_DEFAULT) <= 0) c.fail("missing group /Header");
   Handle g = c.make(H5Gopen2(file.get(), "/Header", H5P_DEFAULT), H5Gclose, "open group /Header");
   std::int32_t dim = 0;
-  std::uint64_t num[2] = {0, 0};
-  double box[3], lo[3];
+  double box[3], lo[3], offset[3] = {0, 0, 0};
   readNumAttr(c, g.get(), "/Header", "Time", H5T_NATIVE_DOUBLE, &h.time, 1);
   readNumAttr(c, g.get(), "/Header", "Step", H5T_NATIVE_INT64, &h.step, 1);
-  readNumAttr(c, g.get(), "/Header", "Dimension", H5T_NATIVE_INT32, &dim, 1);
-  readNumAttr(c, g.get(), "/Header", "NumPart_Total", H5T_NATIVE_UINT64, num, 2);
-  readNumAttr(c, g.get(), "/Header", "BoxSize", H5T_NATIVE_DOUBLE, box, 3);
-  readNumAttr(c, g.get(), "/Header", "BoxMin", H5T_NATIVE_DOUBLE, lo, 3);
+  const bool solverDim = H5Aexists(g.get(), "SolverDimension") > 0;  // SWIFT layout: Dimension is 3
+  readNumAttr(c, g.get(), "/Header", solverDim ? "SolverDimension" : "Dimension", H5T_NATIVE_INT32, &dim, 1);
+  // NumPart_Total: 7 entries (SWIFT layout) or 2 (files written before it); fluid and boundary first.
+  std::vector<std::uint64_t> num;
+  {
+    Handle attr = openAttr(c, g.get(), "/Header", "NumPart_Total");
+    const hssize_t n = attrPoints(c, attr.get(), "/Header/NumPart_Total");
+    if (n < 2) c.fail("wrong shape: attribute /Header/NumPart_Total has " + std::to_string(n) + " values, expected 7");
+    num.resize(static_cast<std::size_t>(n));
+    c.ok(H5Aread(attr.get(), H5T_NATIVE_UINT64, num.data()), "read attribute /Header/NumPart_Total");
+  }
+  // The scene's domain: DomainMin/DomainSize (SWIFT layout, whose BoxSize is the file's box), or
+  // the BoxMin/BoxSize of older files (whose coordinates were not shifted).
+  const bool swiftLayout = H5Aexists(g.get(), "DomainMin") > 0;
+  readNumAttr(c, g.get(), "/Header", swiftLayout ? "DomainSize" : "BoxSize", H5T_NATIVE_DOUBLE, box, 3);
+  readNumAttr(c, g.get(), "/Header", swiftLayout ? "DomainMin" : "BoxMin", H5T_NATIVE_DOUBLE, lo, 3);
+  if (H5Aexists(g.get(), "CoordinateOffset") > 0)
+    readNumAttr(c, g.get(), "/Header", "CoordinateOffset", H5T_NATIVE_DOUBLE, offset, 3);
   h.dimension = dim;
   h.boxSize = {box[0], box[1], box[2]};
   h.boxMin = {lo[0], lo[1], lo[2]};
   h.scene = readStringAttr(c, g.get(), "/Header", "Scene");
   h.kernel = readStringAttr(c, g.get(), "/Header", "Kernel");
+  if (H5Aexists(g.get(), "LengthUnit") > 0) {
+    h.units.length = readStringAttr(c, g.get(), "/Header", "LengthUnit");
+    h.units.mass = readStringAttr(c, g.get(), "/Header", "MassUnit");
+    h.units.time = readStringAttr(c, g.get(), "/Header", "TimeUnit");
+  }
 
   std::vector<std::string> names;
   hsize_t idx = 0;
@@ -149,7 +184,14 @@ SnapshotContents readFile(const std::string& path, const std::shared_ptr<const S
     Handle type = c.make(H5Aget_type(attr.get()), H5Tclose, "get type of attribute /Header/" + name);
     const H5T_class_t cls = H5Tget_class(type.get());
     if (cls != H5T_FLOAT && cls != H5T_INTEGER) continue;  // only numeric extras are ours
-    std::vector<double> values(static_cast<std::size_t>(attrPoints(c, attr.get(), "/Header/" + name)));
+    const hssize_t points = attrPoints(c, attr.get(), "/Header/" + name);
+    if (cls == H5T_INTEGER && points == 1) {  // e.g. RestartSnapshotIndex
+      std::int64_t value = 0;
+      c.ok(H5Aread(attr.get(), H5T_NATIVE_INT64, &value), "read attribute /Header/" + name);
+      h.integerAttributes.emplace_back(name, value);
+      continue;
+    }
+    std::vector<double> values(static_cast<std::size_t>(points));
     if (!values.empty())
       c.ok(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, values.data()), "read attribute /Header/" + name);
     h.extraAttributes.emplace_back(name, std::move(values));
@@ -157,17 +199,19 @@ SnapshotContents readFile(const std::string& path, const std::shared_ptr<const S
   c.ok(g.close(), "close group /Header");
 
   if (H5Lexists(file.get(), "Units", H5P_DEFAULT) <= 0) c.fail("missing group /Units");
-  Handle u = c.make(H5Gopen2(file.get(), "/Units", H5P_DEFAULT), H5Gclose, "open group /Units");
-  h.units.length = readStringAttr(c, u.get(), "/Units", "Length");
-  h.units.mass = readStringAttr(c, u.get(), "/Units", "Mass");
-  h.units.time = readStringAttr(c, u.get(), "/Units", "Time");
-  c.ok(u.close(), "close group /Units");
+  if (!swiftLayout) {  // files before the SWIFT layout: the unit names as strings in /Units
+    Handle u = c.make(H5Gopen2(file.get(), "/Units", H5P_DEFAULT), H5Gclose, "open group /Units");
+    h.units.length = readStringAttr(c, u.get(), "/Units", "Length");
+    h.units.mass = readStringAttr(c, u.get(), "/Units", "Mass");
+    h.units.time = readStringAttr(c, u.get(), "/Units", "Time");
+    c.ok(u.close(), "close group /Units");
+  }
 
   out.fluid = Particles(layout);
   out.boundary = Particles(layout);
-  readGroup(c, file.get(), kGroupNames[0], num[0], out.fluid, strict, out.datasets);
+  readGroup(c, file.get(), kGroupNames[0], num[0], out.fluid, strict, out.datasets, offset);
   std::vector<std::string> boundaryDatasets;
-  readGroup(c, file.get(), kGroupNames[1], num[1], out.boundary, strict, boundaryDatasets);
+  readGroup(c, file.get(), kGroupNames[1], num[1], out.boundary, strict, boundaryDatasets, offset);
   c.ok(file.close(), "close file");
   return out;
 }

@@ -236,8 +236,10 @@ InitialParticles IcFileReader::build() {
     if (header.ok()) {
       fileShift = headerAttribute(header.get(), "Shift", 3);
       fileOffset = headerAttribute(header.get(), "CoordinateOffset", 3);
-      massTable = headerAttribute(header.get(), "MassTable", 6);
-      fileDim = headerAttribute(header.get(), "Dimension", 1);
+      massTable = headerAttribute(header.get(), "MassTable", 7);  // GADGET: 6 types, SWIFT: 7
+      // Our snapshots: Dimension is 3 (the file's box, for yt), SolverDimension the scene's.
+      fileDim = headerAttribute(header.get(), "SolverDimension", 1);
+      if (fileDim.empty()) fileDim = headerAttribute(header.get(), "Dimension", 1);
     }
   }
 

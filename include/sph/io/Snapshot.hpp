@@ -13,7 +13,11 @@
 
 namespace sph {
 
-/// Everything written to the /Header and /Units groups of a snapshot.
+/// Everything written to the /Header and /Units groups of a snapshot (README, 'Snapshot layout').
+/// The file follows SWIFT's layout so that swiftsimio and yt read it: its Coordinates lie in
+/// [0, BoxSize) (solver position = Coordinates + /Header/CoordinateOffset; the reader undoes the
+/// shift exactly), boxMin/boxSize here are the scene's domain in the solver's frame (/Header/DomainMin,
+/// DomainSize), and /Units holds the cgs factors of `units`.
 struct SnapshotHeader {
   double time = 0;
   std::int64_t step = 0;
@@ -24,6 +28,9 @@ struct SnapshotHeader {
   /// Written as double-array attributes on /Header (e.g. RiemannLeft = {1,0,1}); the names must
   /// differ from the standard header attributes.
   std::vector<std::pair<std::string, std::vector<double>>> extraAttributes;
+  /// Written as one-element 64-bit integer attributes on /Header (e.g. RestartSnapshotIndex); read
+  /// back here (integer attributes of a file), the names as for extraAttributes.
+  std::vector<std::pair<std::string, std::int64_t>> integerAttributes;
 };
 
 /// Collective over comm. Writes the OWNED particles [0, nOwned) of each rank, each rank's block at
