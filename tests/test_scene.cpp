@@ -390,6 +390,111 @@ TEST(ParamsGetters, ShapeQueriesOfAnAbsentKeyAnswerFalse) {
   EXPECT_FALSE(map || seq || scalar);
 }
 
+// ------------------------------------------------------------------ Params: did you mean, --set in messages
+
+TEST(ParamsDidYouMean, NearestNameIsAPlausibleTypoOnly) {
+  const std::vector<std::string> keys = {"spacing", "density", "pressure", "dt", "dt_min"};
+  EXPECT_EQ(sph::nearestName("spacng", keys), "spacing");
+  EXPECT_EQ(sph::nearestName("densty", keys), "density");
+  EXPECT_EQ(sph::nearestName("presusre", keys), "pressure");  // a swap of neighbours counts once
+  EXPECT_EQ(sph::nearestName("dtt", keys), "dt");
+  EXPECT_EQ(sph::nearestName("frobnicate", keys), "");
+  EXPECT_EQ(sph::nearestName("x", {"y"}), "");  // one letter replaced is no longer the same word
+  EXPECT_EQ(sph::didYouMean("spacng", keys), "; did you mean 'spacing'?");
+  EXPECT_EQ(sph::didYouMean("frobnicate", keys), "");
+}
+
+TEST(ParamsDidYouMean, UnknownKeyNamesTheNearestKeyOfItsSection) {
+  ParamTree tree = ParamTree::fromString("lattice:\n  density: 1\n  spacng: 0.1\n", "dym.yaml");
+  auto lattice = tree.root().child("lattice");
+  EXPECT_DOUBLE_EQ(lattice.get<double>("density"), 1.0);
+  EXPECT_DOUBLE_EQ(lattice.get<double>("spacing", 0.5), 0.5);  // optional here: the typo is unknown
+  try {
+    tree.checkAllUsed();
+    FAIL() << "the unknown key lattice.spacng was not reported";
+  } catch (const SceneError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("dym.yaml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("lattice.spacng (line 3): did you mean 'spacing'?"), std::string::npos) << msg;
+  }
+}
+
+TEST(ParamsDidYouMean, UnknownKeyOfAListEntryIsComparedWithTheKeysOfEveryEntry) {
+  ParamTree tree = ParamTree::fromString("items:\n  - {speed: 1}\n  - {sped: 2}\n", "list.yaml");
+  auto items = tree.root().child("items");
+  EXPECT_EQ(items.element(0).get<int>("speed"), 1);
+  EXPECT_EQ(items.element(1).get<int>("speed", 0), 0);
+  try {
+    tree.checkAllUsed();
+    FAIL() << "the unknown key items.1.sped was not reported";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("items.1.sped (line 3): did you mean 'speed'?"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ParamsDidYouMean, MisspeltRequiredKeyNamesTheTypo) {
+  ParamTree tree = ParamTree::fromString("lattice:\n  density: 1\n  spacng: 0.1\n", "req.yaml");
+  auto lattice = tree.root().child("lattice");
+  const std::string msg = getterError([&] { lattice.positive("spacing"); });
+  EXPECT_NE(msg.find("key 'lattice.spacing'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("required but missing"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("unknown key 'spacng', req.yaml:3: a typo?"), std::string::npos) << msg;
+  // A key the solver already read is no typo of the missing one.
+  ParamTree other = ParamTree::fromString("sec: {dt: 1}\n", "o.yaml");
+  auto sec = other.root().child("sec");
+  sec.get<double>("dt");
+  const std::string plain = getterError([&] { sec.get<double>("dtt"); });
+  EXPECT_NE(plain.find("required but missing"), std::string::npos) << plain;
+  EXPECT_EQ(plain.find("a typo"), std::string::npos) << plain;
+}
+
+TEST(ParamsDidYouMean, MisspeltRequiredKeyOfASceneNamesTheTypo) {
+  std::string text = kTinyScene;
+  const std::string from = "min: [-0.6], max: [0.0], spacing: 0.0075";
+  text.replace(text.find(from), from.size(), "min: [-0.6], max: [0.0], spacng: 0.0075");
+  ParamTree tree = ParamTree::fromString(text, "typo.yaml");
+  const std::string msg = constructError(tree);
+  EXPECT_NE(msg.find("initial_conditions.lattices.0.spacing"), std::string::npos) << msg;  // as before
+  EXPECT_NE(msg.find("unknown key 'spacng', typo.yaml:11: a typo?"), std::string::npos) << msg;
+}
+
+TEST(ParamsDidYouMean, ChoicesAndKernelAndTermNames) {
+  ParamTree tree = ParamTree::fromString("mode: adaptve\n", "c.yaml");
+  const std::string msg = getterError([&] { tree.root().choice("mode", {"fixed", "adaptive"}); });
+  EXPECT_NE(msg.find("must be one of fixed, adaptive; got 'adaptve'; did you mean 'adaptive'?"), std::string::npos) << msg;
+
+  ParamTree kernel = ParamTree::fromFile(badScenesDir() + "/misspelt_kernel.yaml");
+  const std::string k = constructError(kernel);
+  EXPECT_NE(k.find("cubic_splin"), std::string::npos) << k;
+  EXPECT_NE(k.find("did you mean 'cubic_spline'?"), std::string::npos) << k;
+
+  ParamTree term = ParamTree::fromFile(badScenesDir() + "/misspelt_physics_term.yaml");
+  const std::string t = constructError(term);
+  EXPECT_NE(t.find("did you mean 'pressure_gradient'?"), std::string::npos) << t;
+}
+
+TEST(ParamsSetArgument, UnknownKeyOfASetArgumentNamesTheArgumentNotTheFile) {
+  ParamTree tree = ParamTree::fromString(kTinyScene, "tiny.yaml");
+  tree.applyOverride("time.frobnicate=1");
+  const std::string msg = constructError(tree);
+  EXPECT_NE(msg.find("time.frobnicate (from the argument --set time.frobnicate=1)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("on the command line"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("line 1"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("tiny.yaml"), std::string::npos) << "no key of the file is unknown: " << msg;
+
+  ParamTree typo = ParamTree::fromString(kTinyScene, "tiny.yaml");
+  typo.applyOverride("time.courrant=0.25");
+  const std::string t = constructError(typo);
+  EXPECT_NE(t.find("time.courrant (from the argument --set time.courrant=0.25): did you mean 'courant'?"),
+            std::string::npos) << t;
+
+  ParamTree bad = ParamTree::fromString(kTinyScene, "tiny.yaml");
+  bad.applyOverride("time.dt=abc");
+  const std::string b = constructError(bad);
+  EXPECT_NE(b.find("key 'time.dt'"), std::string::npos) << b;
+  EXPECT_NE(b.find("argument --set time.dt=abc"), std::string::npos) << b;
+}
+
 // ------------------------------------------------------------------ the valid scenes
 
 class ValidScene : public ::testing::TestWithParam<std::string> {};

@@ -68,7 +68,9 @@ std::shared_ptr<const StateLayout> Simulation::buildTerms(ParamNode root) {
     try {
       terms_.push_back(makePhysicsTerm(name, physics.section(name), scene_));
     } catch (const std::invalid_argument& e) {
-      physics.fail(name, e.what());
+      const auto known = physicsTermNames();
+      const bool isKnown = std::find(known.begin(), known.end(), name) != known.end();
+      physics.fail(name, e.what() + (isKnown ? std::string() : didYouMean(name, known)));
     }
   }
   if (scene_.smoothing.mode == SmoothingLengthConfig::Mode::Variable)

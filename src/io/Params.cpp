@@ -2,6 +2,8 @@
 // the record of the parameters actually used.
 #include "sph/io/Params.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -33,6 +35,43 @@ std::string lineOf(const YAML::Node& n) {
   return mark.line >= 0 ? std::to_string(mark.line + 1) : "?";
 }
 
+/// The map path with list indices replaced by '*': the entries of a list share their asked keys.
+std::string generalPath(const std::string& path) {
+  std::string out;
+  for (const auto& p : splitPath(path)) {
+    if (!out.empty()) out += ".";
+    out += isIndex(p) ? std::string("*") : p;
+  }
+  return out;
+}
+
+std::string parentOf(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? std::string() : path.substr(0, dot);
+}
+
+std::string lastOf(const std::string& path) {
+  const auto dot = path.rfind('.');
+  return dot == std::string::npos ? path : path.substr(dot + 1);
+}
+
+/// Optimal-string-alignment distance (Levenshtein plus swaps of neighbours), case-insensitive.
+std::size_t editDistance(const std::string& a, const std::string& b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1, 0));
+  auto low = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  for (std::size_t i = 0; i <= n; ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= m; ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= n; ++i)
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = low(a[i - 1]) == low(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && low(a[i - 1]) == low(b[j - 2]) && low(a[i - 2]) == low(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+    }
+  return d[n][m];
+}
+
 /// Walk (and create, for maps) the nodes along `parts` of `root`; returns the handle of the last.
 YAML::Node walkCreate(YAML::Node root, const std::vector<std::string>& parts, const std::string& full) {
   YAML::Node cur;
@@ -55,6 +94,35 @@ YAML::Node walkCreate(YAML::Node root, const std::vector<std::string>& parts, co
 }
 
 }  // namespace
+
+std::string nearestName(const std::string& word, const std::vector<std::string>& valid) {
+  std::string best;
+  std::size_t bestDistance = 0;
+  for (const auto& v : valid) {
+    if (v == word) continue;
+    const std::size_t d = editDistance(word, v);
+    const std::size_t limit = std::max<std::size_t>(1, std::max(word.size(), v.size()) / 3);
+    if (d > limit || d >= word.size()) continue;
+    if (best.empty() || d < bestDistance) {
+      best = v;
+      bestDistance = d;
+    }
+  }
+  return best;
+}
+
+std::string didYouMean(const std::string& word, const std::vector<std::string>& valid) {
+  const std::string near = nearestName(word, valid);
+  return near.empty() ? std::string() : "; did you mean '" + near + "'?";
+}
+
+std::string ParamTree::overrideOf(const State& s, const std::string& path) {
+  // The longest overridden key that is `path` or a map above it.
+  std::string found;
+  for (const auto& kv : s.overrideArgument)
+    if ((path == kv.first || path.rfind(kv.first + ".", 0) == 0) && kv.first.size() >= found.size()) found = kv.first;
+  return found.empty() ? std::string() : s.overrideArgument.at(found);
+}
 
 ParamTree ParamTree::fromFile(const std::string& path) {
   std::ifstream in(path);
@@ -126,6 +194,7 @@ void ParamTree::applyOverride(const std::string& assignment) {
     parent[last] = value;
   }
   state_->overridden.insert(key);
+  state_->overrideArgument[key] = "--set " + assignment;
 }
 
 ParamNode ParamTree::root() {
@@ -137,7 +206,7 @@ ParamNode ParamTree::root() {
 }
 
 void ParamTree::checkAllUsed() const {
-  std::vector<std::string> unknown;
+  std::vector<std::string> unknown;  // dotted paths
   // Depth-first walk over the document: every value must have been read, whole or entry by entry.
   struct Walker {
     const State& st;
@@ -153,15 +222,61 @@ void ParamTree::checkAllUsed() const {
       } else if (n.IsSequence() && n.size() > 0 && entered) {
         for (std::size_t i = 0; i < n.size(); ++i) walk(n[i], path + "." + std::to_string(i));
       } else if (!entered) {
-        out.push_back(path + " (line " + lineOf(n) + ")");
+        out.push_back(path);
       }
     }
   } walker{*state_, unknown};
   walker.walk(state_->document, "");
   if (unknown.empty()) return;
-  std::string msg = "unknown or unused key" + std::string(unknown.size() > 1 ? "s" : "") + " in " +
-                    state_->source + ":";
-  for (const auto& u : unknown) msg += "\n  " + u;
+  // Where each key came from (file line or --set argument) and the nearest key the solver asked
+  // for in the same map: the keys it asked for are the valid ones.
+  bool fromFile = false, fromCommandLine = false;
+  std::vector<std::string> lines;
+  for (const auto& path : unknown) {
+    const std::string argument = overrideOf(*state_, path);
+    std::string line = path;
+    if (argument.empty()) {
+      fromFile = true;
+      YAML::Node n;
+      n.reset(state_->document);
+      for (const auto& p : splitPath(path)) {
+        YAML::Node next;
+        if (n.IsSequence() && isIndex(p)) next.reset(n[std::stoul(p)]);
+        else next.reset(n[p]);
+        n.reset(next);
+      }
+      line += " (line " + lineOf(n) + ")";
+    } else {
+      fromCommandLine = true;
+      line += " (from the argument " + argument + ")";
+    }
+    const auto asked = state_->asked.find(generalPath(parentOf(path)));
+    if (asked != state_->asked.end()) {
+      // Prefer keys the map does not hold already (a typo is usually for a key left out).
+      std::vector<std::string> absent, all(asked->second.begin(), asked->second.end());
+      YAML::Node parent;
+      parent.reset(state_->document);
+      for (const auto& p : splitPath(parentOf(path))) {
+        YAML::Node next;
+        if (parent.IsSequence() && isIndex(p)) next.reset(parent[std::stoul(p)]);
+        else next.reset(parent[p]);
+        parent.reset(next);
+      }
+      for (const auto& k : all) {
+        const YAML::Node& constParent = parent;
+        if (!constParent.IsMap() || !constParent[k].IsDefined()) absent.push_back(k);
+      }
+      std::string near = nearestName(lastOf(path), absent);
+      if (near.empty()) near = nearestName(lastOf(path), all);
+      if (!near.empty()) line += ": did you mean '" + near + "'?";
+    }
+    lines.push_back(line);
+  }
+  std::string msg = "unknown or unused key" + std::string(unknown.size() > 1 ? "s" : "");
+  if (fromFile) msg += " in " + state_->source;
+  if (fromCommandLine) msg += fromFile ? " and on the command line" : " on the command line";
+  msg += ":";
+  for (const auto& l : lines) msg += "\n  " + l;
   msg += "\n(a key is unused when it is misspelt, or belongs to a physics term the scene does not enable;"
          " see README.md, 'Scene file reference')";
   throw SceneError(msg);
@@ -180,6 +295,7 @@ std::string ParamNode::childPath(const std::string& key) const {
 }
 
 YAML::Node ParamNode::lookup(const std::string& key) const {
+  state_->asked[generalPath(path_)].insert(key);
   const YAML::Node& constNode = node_;
   if (!constNode.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
   return constNode[key];
@@ -204,8 +320,8 @@ bool ParamNode::isScalar(const std::string& key) const {
 
 std::string ParamNode::where(const std::string& key) const {
   const std::string full = childPath(key);
-  for (const auto& o : state_->overridden)
-    if (full == o || full.rfind(o + ".", 0) == 0) return "key '" + full + "' (set on the command line with --set)";
+  const std::string argument = ParamTree::overrideOf(*state_, full);
+  if (!argument.empty()) return "key '" + full + "' (set on the command line by the argument " + argument + ")";
   const YAML::Node n = lookup(key);
   if (!n.IsDefined()) return "key '" + full + "' in " + state_->source;
   return "key '" + full + "' in " + state_->source + ":" + lineOf(n);
@@ -213,6 +329,21 @@ std::string ParamNode::where(const std::string& key) const {
 
 void ParamNode::fail(const std::string& key, const std::string& what) const {
   throw SceneError(where(key) + ": " + what);
+}
+
+void ParamNode::failMissing(const std::string& key) const {
+  // A key of this map that nothing asked for yet and that lies near the missing one is probably
+  // its typo ("spacng" for "spacing").
+  std::vector<std::string> unasked;
+  const auto asked = state_->asked.find(generalPath(path_));
+  for (const auto& k : keys())
+    if (asked == state_->asked.end() || !asked->second.count(k)) unasked.push_back(k);
+  const std::string near = nearestName(key, unasked);
+  if (near.empty()) fail(key, "is required but missing");
+  const YAML::Node& constNode = node_;
+  const std::string argument = ParamTree::overrideOf(*state_, childPath(near));
+  const std::string at = argument.empty() ? state_->source + ":" + lineOf(constNode[near]) : argument;
+  fail(key, "is required but missing (the section has an unknown key '" + near + "', " + at + ": a typo?)");
 }
 
 void ParamNode::recordUse(const std::string& key, const YAML::Node& value) const {
@@ -233,7 +364,7 @@ void ParamNode::recordUse(const std::string& key, const YAML::Node& value) const
 
 ParamNode ParamNode::child(const std::string& key) const {
   const YAML::Node n = lookup(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "is required but missing");
+  if (!n.IsDefined() || n.IsNull()) failMissing(key);
   if (!n.IsMap() && !n.IsSequence()) fail(key, "must be a map or a list, got the scalar '" + n.as<std::string>() + "'");
   state_->structPaths.insert(childPath(key));
   return ParamNode(state_, n, childPath(key));
@@ -274,7 +405,7 @@ template <class T> const char* typeName() {
 
 template <class T> T ParamNode::get(const std::string& key) const {
   const YAML::Node n = lookup(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "is required but missing");
+  if (!n.IsDefined() || n.IsNull()) failMissing(key);
   if (!n.IsScalar()) fail(key, std::string("must be ") + typeName<T>() + ", got a map or list");
   T value{};
   try {
@@ -342,7 +473,7 @@ std::string ParamNode::choice(const std::string& key, const std::vector<std::str
     if (a == v) return v;
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  fail(key, "must be one of " + list + "; got '" + v + "'");
+  fail(key, "must be one of " + list + "; got '" + v + "'" + didYouMean(v, allowed));
 }
 std::string ParamNode::choice(const std::string& key, const std::string& fallback,
                               const std::vector<std::string>& allowed) const {
@@ -355,7 +486,7 @@ std::string ParamNode::choice(const std::string& key, const std::string& fallbac
 
 std::vector<double> ParamNode::vector(const std::string& key, std::size_t expected) const {
   const YAML::Node n = lookup(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "is required but missing");
+  if (!n.IsDefined() || n.IsNull()) failMissing(key);
   std::vector<double> out;
   if (n.IsScalar() && expected == 1) {
     out.push_back(get<double>(key));
@@ -390,7 +521,7 @@ std::vector<double> ParamNode::vector(const std::string& key, std::size_t expect
 
 std::vector<std::string> ParamNode::stringList(const std::string& key) const {
   const YAML::Node n = lookup(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "is required but missing");
+  if (!n.IsDefined() || n.IsNull()) failMissing(key);
   if (!n.IsSequence()) fail(key, "must be a list of names");
   std::vector<std::string> out;
   for (std::size_t i = 0; i < n.size(); ++i) {

@@ -29,7 +29,7 @@ AnyKernel parseKernelName(const ParamNode& node, const std::string& key) {
   try {
     return kernelFromName(name);
   } catch (const std::invalid_argument& e) {
-    node.fail(key, e.what());
+    node.fail(key, e.what() + didYouMean(name, kernelNames()));
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "sph/core/Errors.hpp"
 
+#include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -23,6 +24,13 @@ class SceneError : public CollectiveError {
 
 class ParamNode;
 
+/// The entry of `valid` nearest to `word` by edit distance (insertions, deletions, substitutions
+/// and swaps of neighbours, case-insensitive), or "" when none is close enough to be a likely typo
+/// (distance at most a third of the longer name, at least 1, and less than the word's length).
+std::string nearestName(const std::string& word, const std::vector<std::string>& valid);
+/// "; did you mean 'x'?" for the nearest valid name (nearestName), or "" when there is none.
+std::string didYouMean(const std::string& word, const std::vector<std::string>& valid);
+
 /// A loaded scene file plus its command-line overrides, with bookkeeping of which keys were used.
 class ParamTree {
  public:
@@ -32,10 +40,12 @@ class ParamTree {
   static ParamTree fromString(const std::string& text, const std::string& sourceName = "<string>");
 
   /// Apply `key.path=value` (value parsed as YAML, so lists `[1,2]` work; list entries by index).
+  /// Messages about the key, or a key below it, then name the argument `--set key.path=value`.
   void applyOverride(const std::string& assignment);
 
   ParamNode root();
-  /// Throw SceneError listing every key of the file that no part of the solver read.
+  /// Throw SceneError listing every key of the file (or of a --set argument) that no part of the
+  /// solver read, each with the nearest key the solver asked for in the same map (did you mean).
   void checkAllUsed() const;
   /// The parameters actually used, defaults included, as YAML text.
   std::string usedAsYaml() const;
@@ -50,7 +60,14 @@ class ParamTree {
     std::set<std::string> readPaths;    ///< values read whole (scalars, lists of numbers or names)
     std::set<std::string> structPaths;  ///< maps and lists entered (child, section, element)
     std::set<std::string> overridden;
+    std::map<std::string, std::string> overrideArgument;  ///< key path -> "--set key=value" as given
+    /// The keys the solver asked for (read, tested or looked up), per map; list indices in the map
+    /// path are replaced by '*', so the entries of a list share one set. These are the valid keys
+    /// the did-you-mean suggestions are drawn from.
+    std::map<std::string, std::set<std::string>> asked;
   };
+  /// The --set argument that set `path` or a map above it ("" when the file set it).
+  static std::string overrideOf(const State& s, const std::string& path);
   explicit ParamTree(std::shared_ptr<State> s) : state_(std::move(s)) {}
   std::shared_ptr<State> state_;
   friend class ParamNode;
@@ -97,6 +114,8 @@ class ParamNode {
   std::string childPath(const std::string& key) const;
   YAML::Node lookup(const std::string& key) const;
   void recordUse(const std::string& key, const YAML::Node& value) const;
+  /// Raise "is required but missing", naming an unused key of this map that is probably its typo.
+  [[noreturn]] void failMissing(const std::string& key) const;
   std::shared_ptr<ParamTree::State> state_;
   YAML::Node node_;
   std::string path_;
