@@ -6,8 +6,11 @@
 Reads the first and last OUTPUT_DIR/snapshot_*.h5 (sorted by name) and writes to --out
 (default OUTPUT_DIR):
   cavity_S5.png           (a) initial particles (fluid blue, boundary red), (b) final particles,
-                          (c) final velocity field (streamlines of the interpolated velocity),
-                          (d) smoothing lengths (particles coloured by h)
+                          (c) final velocity field (streamlines of the interpolated velocity,
+                          colour |v|/U clipped to the physical range [0, 1]: the lid is the fastest
+                          point of the flow), (d) final pressure field (particles coloured by p;
+                          the scenes' h is constant, so the seed's panel of smoothing lengths would be
+                          one colour: its value is given in the title)
   cavity_centrelines.png  SPH u/U along x = L/2 and v/U along y = L/2 against the
                           finite-difference reference at the same Re (--re)
 and OUTPUT_DIR/cavity_validation.yaml with the numbers it prints.
@@ -137,6 +140,13 @@ def count_outside(paths, length):
     return counts
 
 
+def fluid_resolution(snap):
+    """'40 x 40 fluid particles' for a square lattice's count, else 'N fluid particles'."""
+    n = len(snap.ids)
+    side = int(round(np.sqrt(n)))
+    return f"{side} x {side} fluid particles" if side * side == n else f"{n} fluid particles"
+
+
 def read_boundary(path):
     try:
         return sph_snapshot.read_boundary(path)
@@ -165,8 +175,12 @@ def plot_s5(first, last, bfirst, blast, length, lid_velocity, centres, out_png):
     u, v, _ = sph_velocity(last, np.column_stack([gx.ravel(), gy.ravel()]) * length, lid_velocity)
     u, v = np.nan_to_num(u.reshape(m, m)), np.nan_to_num(v.reshape(m, m))
     speed = np.hypot(u, v)
-    strm = ax.streamplot(g, g, u, v, color=speed, cmap="viridis", density=1.6, linewidth=0.8, arrowsize=0.8)
-    fig.colorbar(strm.lines, ax=ax, label="|v| / U (interpolated)", shrink=0.85)
+    # |v| <= U in the flow (the lid is its fastest point); interpolation noise at the lid corners
+    # goes above it, so the colour scale is clipped to [0, 1] U.
+    from matplotlib.colors import Normalize
+    strm = ax.streamplot(g, g, u, v, color=speed, cmap="viridis", norm=Normalize(0.0, 1.0), density=1.6,
+                         linewidth=0.8, arrowsize=0.8)
+    fig.colorbar(strm.lines, ax=ax, label="|v| / U (interpolated; clipped at 1)", shrink=0.85, extend="max")
     (xs, ys), (xr, yr) = centres
     ax.plot([xs], [ys], "o", mfc="none", mec="tab:orange", ms=10, mew=2, label=f"SPH centre ({xs:.3f}, {ys:.3f})")
     ax.plot([xr], [yr], "+", c="tab:red", ms=12, mew=2, label=f"reference ({xr:.3f}, {yr:.3f})")
@@ -176,38 +190,42 @@ def plot_s5(first, last, bfirst, blast, length, lid_velocity, centres, out_png):
     ax.set_title(f"(c) velocity field, t = {last.time:.3g} s", pad=18)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.11), ncol=2, fontsize=9)
 
+    # (d) The pressure field (the seed's panel shows smoothing lengths, which are one value in these
+    # scenes). Symmetric colour limits at the 98th percentile of |p|: the lid corners, where the
+    # Stokes pressure ~ mu U / r is singular, would otherwise take the whole scale.
     ax = axes[1, 1]
-    hs = [last.h] + ([blast.h] if blast is not None else [])
-    lo, hi = min(a.min() for a in hs), max(a.max() for a in hs)
-    if hi - lo < 1e-6 * hi:  # constant h: a symmetric range so the colour bar is readable
-        lo, hi = lo * 0.95, hi * 1.05
-    sc = ax.scatter(last.pos[:, 0] / length, last.pos[:, 1] / length, c=last.h / length, s=2 * s,
-                    cmap="plasma", vmin=lo / length, vmax=hi / length, lw=0)
+    hs = np.concatenate([last.h] + ([blast.h] if blast is not None else []))
+    hnote = (f"h = {hs[0] / length:.4g} L (constant)" if np.ptp(hs) <= 1e-9 * hs.max()
+             else f"h = {hs.min() / length:.4g} .. {hs.max() / length:.4g} L")
+    p_mpa = last.pressure * 1e3
+    lim = float(np.percentile(np.abs(p_mpa), 98)) or 1.0
+    sc = ax.scatter(last.pos[:, 0] / length, last.pos[:, 1] / length, c=p_mpa, s=2 * s,
+                    cmap="RdBu_r", vmin=-lim, vmax=lim, lw=0)
     if blast is not None:
-        ax.scatter(blast.pos[:, 0] / length, blast.pos[:, 1] / length, c=blast.h / length, s=2 * s,
-                   marker="s", cmap="plasma", vmin=lo / length, vmax=hi / length, edgecolors="k", linewidths=0.3)
-    fig.colorbar(sc, ax=ax, label="h / L", shrink=0.85)
-    ax.set_title(f"(d) smoothing lengths, t = {last.time:.3g} s (walls: squares)")
+        ax.scatter(blast.pos[:, 0] / length, blast.pos[:, 1] / length, s=s, c="0.6", marker="s", lw=0)
+    fig.colorbar(sc, ax=ax, label="p [mPa] (98th percentile of |p|; corners beyond)", shrink=0.85, extend="both")
+    ax.set_title(f"(d) pressure, t = {last.time:.3g} s (walls grey; {hnote})")
     for ax in axes.ravel():
         ax.set_aspect("equal")
         ax.set_xlim(-0.04, 1.04)
         ax.set_ylim(-0.04, 1.04)
         ax.set_xlabel("x / L")
         ax.set_ylabel("y / L")
-    fig.suptitle(f"shear-driven cavity ({last.scene}, {last.kernel}), L = {length:g} m, U = {lid_velocity:g} m/s")
+    fig.suptitle(f"shear-driven cavity ({last.scene}, {last.kernel}), {fluid_resolution(last)}, "
+                 f"L = {length:g} m, U = {lid_velocity:g} m/s")
     fig.tight_layout()
     fig.savefig(out_png, dpi=130)
     plt.close(fig)
 
 
-def plot_centrelines(prof, ys, xs, u_sph, v_sph, t_last, history, re, out_png, mean=None):
+def plot_centrelines(prof, ys, xs, u_sph, v_sph, t_last, history, re, out_png, mean=None, resolution=""):
     """mean: (u, v, u_ref_like, v_ref_like, t0): the time-mean SPH profiles over the steady window
     from t0 and the reference interpolated like SPH (same particles and kernel), drawn if given."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 5.2))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 5.4))
     for t, u, v in history:
         a.plot(u, ys, "-", c="0.75", lw=0.8)
         b.plot(xs, v, "-", c="0.75", lw=0.8)
@@ -233,6 +251,8 @@ def plot_centrelines(prof, ys, xs, u_sph, v_sph, t_last, history, re, out_png, m
     for ax in (a, b):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=9)
+    if resolution:
+        fig.suptitle(resolution)
     fig.tight_layout()
     fig.savefig(out_png, dpi=130)
     plt.close(fig)
@@ -316,7 +336,8 @@ def main(argv=None):
     mean_dv_like = float(np.nanmax(np.abs(mean_v - mean_vr)))
     (mxc, myc), _ = vortex_centre_of_grid(mean_grid_u, mean_grid_v)
     plot_centrelines(prof, ys, xs, u_sph, v_sph, last.time, history, args.re,
-                     os.path.join(out_dir, "cavity_centrelines.png"), (mean_u, mean_v, mean_ur, mean_vr, t0))
+                     os.path.join(out_dir, "cavity_centrelines.png"), (mean_u, mean_v, mean_ur, mean_vr, t0),
+                     f"shear-driven cavity ({last.scene}): {fluid_resolution(last)}, Re = {args.re:g}")
     mean_centre = float(np.hypot(mxc - xr, myc - yr))
 
     iu, iv = int(np.nanargmax(du)), int(np.nanargmax(dv))
