@@ -1,4 +1,4 @@
-# Sinking dense blob, 2D (seed figures S.6, S.7; SCENES.md section 3): the cavity box (L = 1e-3 m)
+# Sinking dense blob, 2D (seed figures S.6, S.7; docs/scenes.md section 3): the cavity box (L = 1e-3 m)
 # with all walls at rest, c = 5 m/s, a circular blob of rest density 1500 kg/m^2 (2D) in fluid of
 # 1000 kg/m^2, equal viscosity, negative buoyancy -g (rho_blob - rho_fluid) per unit volume.
 scene: blob_sinking

@@ -1,4 +1,4 @@
-# Shear-driven cavity, 2D (seed figure S.5; Liu & Liu 2003, section 4.3; SCENES.md section 2):
+# Shear-driven cavity, 2D (seed figure S.5; Liu & Liu 2003, section 4.3; docs/scenes.md section 2):
 # 40 x 40 fluid particles, 320 virtual particles on the walls, lid at 1e-3 m/s, Re = 1.
 # Morris et al. (1997) laminar viscosity; Lennard-Jones walls with the book's r0 = dx/2.
 # Status: runs (3 s in 86 s on 1 rank) but is not yet validated: against the stream-function

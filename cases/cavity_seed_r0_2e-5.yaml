@@ -1,4 +1,4 @@
-# Shear-driven cavity, 2D, with the seed's Lennard-Jones range r0 = 2.0e-5 m (SCENES.md section 2)
+# Shear-driven cavity, 2D, with the seed's Lennard-Jones range r0 = 2.0e-5 m (docs/scenes.md section 2)
 # instead of the book code's r0 = dx/2 = 1.25e-5 m; otherwise cases/cavity_morris.yaml (the book's
 # set-up: 40 x 40 fluid particles, 320 virtual particles at dx/2 on the walls, p = c^2 rho with
 # c = 0.01 m/s, Morris viscosity, XSPH 0.3, Wendland C2 with h = dx).

@@ -1,4 +1,4 @@
-# Sod shock tube, 1D (seed figure S.2; SCENES.md section 1), kernel: cubic_spline. Liu & Liu (2003)
+# Sod shock tube, 1D (seed figure S.2; docs/scenes.md section 1), kernel: cubic_spline. Liu & Liu (2003)
 # set-up: 400 equal-mass particles, h = 0.015 constant, alpha = 1, beta = 2, t_end = 0.2 s.
 # dt = 0.0025 s: with beta = 2 the step 0.005 s goes unstable at the forming shock (README, 'Time step').
 scene: sod_cubic_spline

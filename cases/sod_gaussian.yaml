@@ -1,4 +1,4 @@
-# Sod shock tube, 1D (seed figure S.1; SCENES.md section 1), kernel: gaussian. Liu & Liu (2003)
+# Sod shock tube, 1D (seed figure S.1; docs/scenes.md section 1), kernel: gaussian. Liu & Liu (2003)
 # set-up: 400 equal-mass particles, h = 0.015 constant, alpha = 1, beta = 2, t_end = 0.2 s.
 # dt = 0.005 s (the seed's step, corrected from its typo 0.05): stable for this kernel.
 scene: sod_gaussian

@@ -1,4 +1,4 @@
-# Sod shock tube, 1D (seed figure (book); SCENES.md section 1), kernel: cubic_spline. Liu & Liu (2003)
+# Sod shock tube, 1D (the book's code, not a seed figure; docs/scenes.md section 1), kernel: cubic_spline. Liu & Liu (2003)
 # set-up as the book's code runs it: 400 equal-mass particles, h = 0.015 constant, alpha = 1, beta = 1, t_end = 0.2 s.
 # The book's code: beta = 1, dt = 0.005 s (40 steps), which is stable.
 scene: sod_liu_liu_book

@@ -1,4 +1,4 @@
-# Sod shock tube, 1D (seed figure S.3; SCENES.md section 1), kernel: {density: cubic_spline, gradient: quartic}. Liu & Liu (2003)
+# Sod shock tube, 1D (seed figure S.3; docs/scenes.md section 1), kernel: {density: cubic_spline, gradient: quartic}. Liu & Liu (2003)
 # set-up: 400 equal-mass particles, h = 0.015 constant, alpha = 1, beta = 2, t_end = 0.2 s.
 # Mixed kernel: cubic spline for density, Liu-Liu-Lam quartic for gradients; dt = 0.0025 s (0.005 s is unstable with beta = 2).
 scene: sod_mixed

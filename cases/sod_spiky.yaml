@@ -1,4 +1,4 @@
-# Sod shock tube, 1D (seed figure S.4; SCENES.md section 1), kernel: spiky. Liu & Liu (2003)
+# Sod shock tube, 1D (seed figure S.4; docs/scenes.md section 1), kernel: spiky. Liu & Liu (2003)
 # set-up: 400 equal-mass particles, h = 0.015 constant, alpha = 1, beta = 2, t_end = 0.2 s.
 # dt = 0.001 s: the spiky kernel's steep gradient at r = 0 lowers the stable step (gradient length 2/3 h).
 scene: sod_spiky

@@ -40,7 +40,7 @@ INSTANTIATE_TEST_SUITE_P(AllKernels, SeedStepRefused,
                          ::testing::Values("gaussian", "cubic_spline", "quartic", "spiky", "wendland_c2"));
 
 TEST(TimeStep, SeedCavityLennardJonesRangeIsCaughtByTheBodyForceLimit) {
-  // SCENES.md section 2: with r0 = 2e-5 m the first fluid row (1.25e-5 m from the wall) feels
+  // docs/scenes.md section 2: with r0 = 2e-5 m the first fluid row (1.25e-5 m from the wall) feels
   // ~2e5 m/s^2, so 0.25 sqrt(h / |a|) ~ 2e-6 s and the seed's fixed 5e-5 s step must be refused.
   ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/cavity_seed_r0_2e-5.yaml");
   t.applyOverride("time.mode=fixed");

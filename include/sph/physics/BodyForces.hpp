@@ -24,7 +24,7 @@ class Gravity final : public PhysicsTerm {
 
 /// Negative (or positive) buoyancy of the named materials in an ambient fluid of density
 /// rho_ambient: a force per unit volume f = g (rho_0,material - rho_ambient), so
-/// dv_i/dt += g (rho_0,material - rho_ambient) / rho_i (seed, sinking blob; SCENES.md section 3).
+/// dv_i/dt += g (rho_0,material - rho_ambient) / rho_i (seed, sinking blob; docs/scenes.md section 3).
 class Buoyancy final : public PhysicsTerm {
  public:
   Buoyancy(Vec3 g, double ambientDensity, std::vector<int> materials)
