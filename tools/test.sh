@@ -3,6 +3,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-bash tools/install_deps.sh
+bash tools/install_deps.sh --python  # --python: the Python tests (swiftsimio, yt, h5py) run, not skip
 bash tools/build.sh
 cd build && ctest --output-on-failure -j 2
