@@ -103,24 +103,45 @@ ParticleExchange::ParticleExchange(MPI_Comm comm) : comm_(comm) {
 
 void ParticleExchange::exchangeBuffers(const std::vector<std::vector<double>>& send, std::vector<double>& recv,
                                        std::vector<int>& recvCounts, int valuesPerParticle) {
+  // The receive counts are not known: one MPI_Alltoall of the counts, then messages between the
+  // ranks that exchange data only.
   const double t0 = MPI_Wtime();
   const std::size_t P = static_cast<std::size_t>(size_);
-  std::vector<int> sendCounts(P), sendDispl(P), recvValueCounts(P), recvDispl(P);
+  std::vector<int> sendCounts(P), recvValueCounts(P);
   for (std::size_t r = 0; r < P; ++r) sendCounts[r] = static_cast<int>(send[r].size());
   MPI_Alltoall(sendCounts.data(), 1, MPI_INT, recvValueCounts.data(), 1, MPI_INT, comm_);
-  std::vector<double> sendFlat;
-  int sendTotal = 0, recvTotal = 0;
-  for (std::size_t r = 0; r < P; ++r) {
-    sendDispl[r] = sendTotal; sendTotal += sendCounts[r];
-    recvDispl[r] = recvTotal; recvTotal += recvValueCounts[r];
-  }
-  sendFlat.reserve(static_cast<std::size_t>(sendTotal));
-  for (std::size_t r = 0; r < P; ++r) sendFlat.insert(sendFlat.end(), send[r].begin(), send[r].end());
-  recv.resize(static_cast<std::size_t>(recvTotal));
-  MPI_Alltoallv(sendFlat.data(), sendCounts.data(), sendDispl.data(), MPI_DOUBLE, recv.data(),
-                recvValueCounts.data(), recvDispl.data(), MPI_DOUBLE, comm_);
+  seconds_ += MPI_Wtime() - t0;
+  exchangeKnown(send, recvValueCounts, recv);
   recvCounts.resize(P);
   for (std::size_t r = 0; r < P; ++r) recvCounts[r] = valuesPerParticle > 0 ? recvValueCounts[r] / valuesPerParticle : 0;
+}
+
+void ParticleExchange::exchangeKnown(const std::vector<std::vector<double>>& send, const std::vector<int>& recvValues,
+                                     std::vector<double>& recv) {
+  const double t0 = MPI_Wtime();
+  const std::size_t P = static_cast<std::size_t>(size_);
+  std::vector<std::size_t> displ(P + 1, 0);
+  for (std::size_t r = 0; r < P; ++r) displ[r + 1] = displ[r] + static_cast<std::size_t>(recvValues[r]);
+  recv.resize(displ[P]);
+  constexpr int kTag = 4711;
+  requests_.clear();
+  for (std::size_t r = 0; r < P; ++r) {
+    if (static_cast<int>(r) == rank_ || recvValues[r] == 0) continue;
+    requests_.emplace_back();
+    MPI_Irecv(recv.data() + displ[r], recvValues[r], MPI_DOUBLE, static_cast<int>(r), kTag, comm_, &requests_.back());
+  }
+  for (std::size_t r = 0; r < P; ++r) {
+    if (static_cast<int>(r) == rank_ || send[r].empty()) continue;
+    requests_.emplace_back();
+    MPI_Isend(send[r].data(), static_cast<int>(send[r].size()), MPI_DOUBLE, static_cast<int>(r), kTag, comm_,
+              &requests_.back());
+  }
+  const std::size_t self = static_cast<std::size_t>(rank_);  // images of this rank's own particles
+  if (static_cast<std::size_t>(recvValues[self]) != send[self].size())
+    throw std::logic_error("exchange on rank " + std::to_string(rank_) + ": " + std::to_string(send[self].size()) +
+                           " values sent to itself, " + std::to_string(recvValues[self]) + " expected");
+  std::copy(send[self].begin(), send[self].end(), recv.begin() + static_cast<long>(displ[self]));
+  MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
   seconds_ += MPI_Wtime() - t0;
 }
 
@@ -240,7 +261,14 @@ void ParticleExchange::sendHalo(Particles& p, HaloGroup group, bool fresh) {
   std::vector<double> recv;
   std::vector<int> counts;
   const int values = valuesPerParticle(p, what);
-  exchangeBuffers(send, recv, fresh ? recvCount_ : counts, values);
+  if (fresh) {
+    exchangeBuffers(send, recv, recvCount_, values);
+  } else {  // the halo's make-up is known from its build: no counts to exchange
+    std::vector<int> expected(P);
+    for (std::size_t r = 0; r < P; ++r) expected[r] = recvCount_[r] * values;
+    exchangeKnown(send, expected, recv);
+    counts = recvCount_;
+  }
   const std::size_t received = values > 0 ? recv.size() / static_cast<std::size_t>(values) : 0;
   if (fresh) {
     const std::size_t owned = p.nOwned;
@@ -262,8 +290,9 @@ void ParticleExchange::updateHaloField(const Particles& p, std::vector<double>& 
     for (std::uint32_t i : sendIndex_[r]) send[r].insert(send[r].end(), values.begin() + static_cast<long>(i * c),
                                                          values.begin() + static_cast<long>((i + 1) * c));
   std::vector<double> recv;
-  std::vector<int> counts;
-  exchangeBuffers(send, recv, counts, components);
+  std::vector<int> expected(P);
+  for (std::size_t r = 0; r < P; ++r) expected[r] = recvCount_[r] * components;
+  exchangeKnown(send, expected, recv);
   if (recv.size() != p.haloCount() * c)
     throw std::logic_error("halo field update on rank " + std::to_string(rank_) + " received " +
                            std::to_string(recv.size() / c) + " particles for a halo of " + std::to_string(p.haloCount()));

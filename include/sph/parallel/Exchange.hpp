@@ -106,6 +106,12 @@ class ParticleExchange {
   /// Pack the halo entries' fields of `group` along the send lists, exchange, and unpack into the
   /// halo (fresh: the halo is new, sized from what arrives).
   void sendHalo(Particles& p, HaloGroup group, bool fresh);
+  /// Messages to and from the ranks with data only (non-blocking, then one wait), when every
+  /// rank knows what it receives: `recvValues[r]` doubles from rank r; recv holds them in rank order.
+  void exchangeKnown(const std::vector<std::vector<double>>& send, const std::vector<int>& recvValues,
+                     std::vector<double>& recv);
+  std::vector<MPI_Request> requests_;
+  /// The receive counts exchanged first (one MPI_Alltoall of one int per rank), then exchangeKnown.
   void exchangeBuffers(const std::vector<std::vector<double>>& send, std::vector<double>& recv,
                        std::vector<int>& recvCounts, int valuesPerParticle);
 };
