@@ -111,6 +111,100 @@ INSTANTIATE_TEST_SUITE_P(
         RestartCase{"tests/scenes/walls_2d.yaml",
                     {"output.every_steps=50", "time.max_steps=100"}}));
 
+double headerValue(const SnapshotHeader& h, const std::string& name) {
+  for (const auto& [key, values] : h.extraAttributes)
+    if (key == name && !values.empty()) return values.front();
+  ADD_FAILURE() << "no /Header/" << name;
+  return -1.0;
+}
+
+RunSummary runSegment(const std::string& file, const std::vector<std::string>& overrides, const std::string& outDir,
+                      const std::string& restartFrom, double wallClockLimit = 0.0) {
+  ParamTree t = scene(file, overrides);
+  RunOptions options{outDir, true, true};
+  options.restartFrom = restartFrom;
+  options.wallClockLimit = wallClockLimit;
+  Simulation sim(MPI_COMM_WORLD, t, options);
+  return sim.run();
+}
+
+// A restart chain (what slurm/run_requeue.sbatch does): the restarted run numbers its snapshots
+// right after the one it restarted from, rewrites none of the earlier files, reports its own steps
+// with its own wall time, and sums the wall time over the segments.
+TEST(Restart, ChainContinuesTheNumberingAndSumsTheWallTime) {
+  const std::string dir = sharedDirectory(MPI_COMM_WORLD, "chain");
+  const std::vector<std::string> first = {"output.every_time=0", "output.every_steps=20", "time.max_steps=40"};
+  const RunSummary a = runSegment("cases/sod_cubic_spline.yaml", first, dir, "");
+  EXPECT_EQ(a.segments, 1);
+  EXPECT_EQ(a.steps, 40);
+  EXPECT_EQ(a.stepsRun, 40);
+  EXPECT_DOUBLE_EQ(a.wallSecondsTotal, a.wallSeconds);
+  std::vector<std::string> before(3);
+  if (worldRank() == 0)
+    for (int k = 0; k < 3; ++k) before[k] = slurp(dir + "/snapshot_000" + std::to_string(k) + ".h5");
+  MPI_Barrier(MPI_COMM_WORLD);
+  // Restart from the directory: its newest snapshot, k = 2 (step 40).
+  const RunSummary b = runSegment("cases/sod_cubic_spline.yaml",
+                                  {"output.every_time=0", "output.every_steps=20", "time.max_steps=80"}, dir, dir);
+  EXPECT_EQ(b.steps, 80);
+  EXPECT_EQ(b.stepsRun, 40);
+  EXPECT_EQ(b.segments, 2);
+  if (worldRank() == 0) {
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(slurp(dir + "/snapshot_000" + std::to_string(k) + ".h5"), before[k]) << "snapshot " << k << " rewritten";
+    const SnapshotContents k2 = readSnapshot(MPI_COMM_SELF, dir + "/snapshot_0002.h5");
+    const SnapshotContents k3 = readSnapshot(MPI_COMM_SELF, dir + "/snapshot_0003.h5");
+    const SnapshotContents k4 = readSnapshot(MPI_COMM_SELF, dir + "/snapshot_0004.h5");
+    EXPECT_EQ(k3.header.step, 60);
+    EXPECT_EQ(k4.header.step, 80);
+    EXPECT_FALSE(fs::exists(dir + "/snapshot_0005.h5"));
+    // The summary's total is the first segment's wall time (as stored in the snapshot restarted
+    // from) plus this segment's.
+    const double before2 = headerValue(k2.header, "RestartWallTime");
+    EXPECT_GT(before2, 0.0);
+    EXPECT_LE(before2, a.wallSeconds);
+    EXPECT_NEAR(b.wallSecondsTotal, before2 + b.wallSeconds, 1e-12 * b.wallSecondsTotal);
+    // The last snapshot of the second segment carries both segments' wall time up to its writing.
+    EXPECT_GT(headerValue(k4.header, "RestartWallTime"), before2);
+    EXPECT_LE(headerValue(k4.header, "RestartWallTime"), b.wallSecondsTotal);
+    EXPECT_EQ(headerValue(k2.header, "RestartSegments"), 1.0);
+    EXPECT_EQ(headerValue(k4.header, "RestartSegments"), 2.0);
+  }
+  // Restart from an earlier snapshot, k = 1: the next one is k + 1 = 2; 0 and 1 stay as they were.
+  MPI_Barrier(MPI_COMM_WORLD);
+  const RunSummary c = runSegment("cases/sod_cubic_spline.yaml", first, dir, dir + "/snapshot_0001.h5");
+  EXPECT_EQ(c.stepsRun, 20);
+  EXPECT_EQ(c.segments, 2);
+  if (worldRank() == 0) {
+    for (int k = 0; k < 2; ++k)
+      EXPECT_EQ(slurp(dir + "/snapshot_000" + std::to_string(k) + ".h5"), before[k]) << "snapshot " << k << " rewritten";
+    EXPECT_EQ(readSnapshot(MPI_COMM_SELF, dir + "/snapshot_0002.h5").header.step, 40);
+  }
+}
+
+// A checkpoint that falls on an output time (here every step is one): the restarted run must not
+// take a zero step onto the output time it already wrote, nor write that state again.
+TEST(Restart, CheckpointAtAnOutputTimeContinuesOneSnapshotPerStep) {
+  const std::string dir = sharedDirectory(MPI_COMM_WORLD, "cadence");
+  const std::vector<std::string> o = {"time.dt=1e-5", "output.every_time=1e-5", "time.end=5e-5"};
+  const RunSummary a = runSegment("cases/sod_cubic_spline.yaml", o, dir, "", 1e-9);  // stops after step 1
+  ASSERT_TRUE(a.interrupted);
+  const RunSummary b = runSegment("cases/sod_cubic_spline.yaml", o, dir, dir, 1e-9);  // and after step 2
+  ASSERT_TRUE(b.interrupted);
+  const RunSummary c = runSegment("cases/sod_cubic_spline.yaml", o, dir, dir);
+  EXPECT_EQ(c.steps, 5);
+  EXPECT_EQ(c.stepsRun, 3);
+  EXPECT_EQ(c.segments, 3);
+  if (worldRank() == 0) {
+    for (int k = 0; k <= 5; ++k) {
+      const SnapshotContents s = readSnapshot(MPI_COMM_SELF, dir + "/snapshot_000" + std::to_string(k) + ".h5");
+      EXPECT_EQ(s.header.step, k) << "snapshot " << k;
+      EXPECT_NEAR(s.header.time, 1e-5 * k, 1e-17) << "snapshot " << k;
+    }
+    EXPECT_FALSE(fs::exists(dir + "/snapshot_0006.h5"));
+  }
+}
+
 TEST(Restart, FromOneRankToTwoRanksAgreesTo1e12) {
   if (worldSize() < 2) GTEST_SKIP() << "needs 2 ranks";
   const std::string whole = sharedDirectory(MPI_COMM_WORLD, "serial");

@@ -47,9 +47,11 @@ std::string newestSnapshot(MPI_Comm comm, const std::string& directory);
 
 struct RunSummary {
   long steps = 0;     ///< the step count reached (continues through restarts)
-  long stepsRun = 0;  ///< steps taken by this invocation
+  long stepsRun = 0;  ///< steps taken by this invocation (the segment of a restart chain)
   double time = 0.0;
-  double wallSeconds = 0.0;
+  double wallSeconds = 0.0;       ///< wall time of this invocation (goes with stepsRun)
+  double wallSecondsTotal = 0.0;  ///< wall time summed over the segments of a restart chain (goes with steps)
+  int segments = 1;               ///< invocations of the chain so far, this one included (1: no restart)
   double exchangeSeconds = 0.0;
   std::uint64_t particles = 0;
   std::uint64_t pairs = 0;  ///< neighbour pairs summed over steps and ranks
@@ -108,6 +110,12 @@ class Simulation {
   TimeStepVote limit_;
   TimeStepVote minLimit_;  ///< smallest stability limit met so far
   int snapshotIndex_ = 0;
+  // Restart chains: the wall time and invocation count of the earlier segments (from the restart
+  // snapshot's RestartWallTime, RestartSegments), and MPI_Wtime at the start of this one's run()
+  // (-1 before run(); MPI_Wtime itself may start at 0).
+  double wallBefore_ = 0.0;
+  int segmentsBefore_ = 0;
+  double segmentWallStart_ = -1.0;
   double nextOutputTime_ = 0.0;
   std::uint64_t pairsTotal_ = 0;
   bool steadyReached_ = false;

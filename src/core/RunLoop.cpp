@@ -22,6 +22,7 @@ double peakResidentMiB() {
 
 RunSummary Simulation::run() {
   const double wallStart = MPI_Wtime();
+  segmentWallStart_ = wallStart;
   if (options_.writeOutput) openOutputs();
   printStart();
   const double endTol = 1e-12 * scene_.time.end;
@@ -164,6 +165,8 @@ RunSummary Simulation::finishRun(double wallStart, long firstStep) {
   double wall = MPI_Wtime() - wallStart, wallMax = 0.0;
   MPI_Allreduce(&wall, &wallMax, 1, MPI_DOUBLE, MPI_MAX, comm_);
   summary.wallSeconds = wallMax;
+  summary.wallSecondsTotal = wallBefore_ + wallMax;  // earlier segments of a restart chain + this one
+  summary.segments = segmentsBefore_ + 1;
   double exchange = exchange_.secondsInExchange();
   MPI_Allreduce(&exchange, &summary.exchangeSeconds, 1, MPI_DOUBLE, MPI_MAX, comm_);
   unsigned long long pairs = pairsTotal_, pairsAll = 0;
@@ -192,11 +195,18 @@ RunSummary Simulation::finishRun(double wallStart, long firstStep) {
 
 void Simulation::printSummary(const RunSummary& summary) const {
   const double ps = static_cast<double>(summary.particles) * static_cast<double>(summary.stepsRun);
-  std::printf("done: %ld steps to t = %.6g %s in %.3f s wall (%.3g particle-steps/s, %.3g pairs/s, "
+  // The steps of this invocation go with its wall time; a restart chain's totals come on their own line.
+  const bool chain = summary.segments > 1 || summary.stepsRun != summary.steps;
+  char range[64] = "";
+  if (chain) std::snprintf(range, sizeof range, " (steps %ld to %ld)", summary.steps - summary.stepsRun + 1, summary.steps);
+  std::printf("done: %ld steps%s to t = %.6g %s in %.3f s wall (%.3g particle-steps/s, %.3g pairs/s, "
               "%.1f%% in exchange, peak memory %.1f MiB per rank)\n",
-              summary.steps, summary.time, scene_.units.time.c_str(), summary.wallSeconds,
+              summary.stepsRun, range, summary.time, scene_.units.time.c_str(), summary.wallSeconds,
               ps / summary.wallSeconds, static_cast<double>(summary.pairs) / summary.wallSeconds,
               100.0 * summary.exchangeSeconds / summary.wallSeconds, summary.peakMemoryMiB);
+  if (chain)
+    std::printf("restart chain: %ld steps in all, %.3f s wall over %d segment%s\n", summary.steps,
+                summary.wallSecondsTotal, summary.segments, summary.segments > 1 ? "s" : "");
   if (scene_.time.steadyTolerance > 0)
     std::printf("%s at t = %.6g %s (step %ld): relative change of the velocity field %.3e, tolerance %.1e\n",
                 summary.steadyReached ? "steady state reached" : "steady state NOT reached by the end",

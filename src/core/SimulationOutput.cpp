@@ -43,7 +43,18 @@ void Simulation::writeSnapshotNow() {
   // What a restart needs beyond the particles (README, 'Restart').
   header.extraAttributes.push_back({"RestartStabilityLimit", {limit_.dt}});
   header.extraAttributes.push_back({"RestartSmallestLimit", {minLimit_.dt}});
-  header.extraAttributes.push_back({"RestartNextOutputTime", {nextOutputTime_}});
+  // The next output time after this snapshot's time: a checkpoint taken at an output time (before
+  // the run loop advanced it) would otherwise make the restarted run take a zero step onto it.
+  double nextOutput = nextOutputTime_;
+  if (scene_.output.everyTime > 0)
+    while (nextOutput <= time_ + 1e-12 * scene_.time.end) nextOutput += scene_.output.everyTime;
+  header.extraAttributes.push_back({"RestartNextOutputTime", {nextOutput}});
+  // The wall time of the restart chain up to this snapshot (earlier segments + this one so far; the
+  // largest over the ranks, so every rank writes the same attribute) and the segments it spans.
+  double chainWall = wallBefore_ + (segmentWallStart_ >= 0 ? MPI_Wtime() - segmentWallStart_ : 0.0), chainWallMax = 0.0;
+  MPI_Allreduce(&chainWall, &chainWallMax, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  header.extraAttributes.push_back({"RestartWallTime", {chainWallMax}});
+  header.extraAttributes.push_back({"RestartSegments", {static_cast<double>(segmentsBefore_ + 1)}});
   header.integerAttributes.push_back({"RestartSnapshotIndex", snapshotIndex_});
   if (scene_.riemann.enabled) {
     const auto& r = scene_.riemann;
@@ -111,6 +122,8 @@ void Simulation::writeErrors(const RunSummary& s) const {
       << "\nparticles: " << s.particles << "\nsteps: " << s.steps << "\ntime: " << s.time
       << "  # " << scene_.units.time << "\nwall_time_s: " << s.wallSeconds
       << "\nsteps_this_run: " << s.stepsRun
+      << "\nwall_time_total_s: " << s.wallSecondsTotal << "  # summed over the segments of a restart chain"
+      << "\nsegments: " << s.segments
       << "\nparticle_steps_per_s: " << static_cast<double>(s.particles) * static_cast<double>(s.stepsRun) / s.wallSeconds
       << "\npairs_per_s: " << static_cast<double>(s.pairs) / s.wallSeconds
       << "\nsmallest_stability_limit: " << s.smallestLimit << "  # " << scene_.units.time << ", " << s.smallestLimitName

@@ -115,7 +115,18 @@ void Simulation::restart(const std::string& requested) {
   minLimit_.dt = extra(h, "RestartSmallestLimit", path);
   minLimit_.limit = "before restart";
   nextOutputTime_ = extra(h, "RestartNextOutputTime", path);
+  // A checkpoint written at an output time by an earlier version stored that time: skip past it.
+  if (scene_.output.everyTime > 0)
+    while (nextOutputTime_ <= time_ + 1e-12 * scene_.time.end) nextOutputTime_ += scene_.output.everyTime;
+  // Continue the numbering right after the snapshot restarted from.
   snapshotIndex_ = static_cast<int>(std::lround(extra(h, "RestartSnapshotIndex", path))) + 1;
+  // The wall time and segment count of the chain so far (absent in older snapshots: 0 s, 1 segment).
+  wallBefore_ = 0.0;
+  segmentsBefore_ = 1;
+  for (const auto& [key, values] : h.extraAttributes) {
+    if (key == "RestartWallTime" && !values.empty()) wallBefore_ = values.front();
+    if (key == "RestartSegments" && !values.empty()) segmentsBefore_ = static_cast<int>(std::lround(values.front()));
+  }
   restarted_ = true;
   if (integrator_.hasImplicitTerms()) buildImplicitNeighbours();  // the first implicit half step needs the neighbour lists
   if (rank_ == 0)
