@@ -46,6 +46,10 @@ target_link_libraries(sphlib PUBLIC MPI::MPI_CXX ${HDF5_C_LIBRARIES} Eigen3::Eig
 
 add_executable(sph src/main.cpp)
 target_link_libraries(sph PRIVATE sphlib sph_warnings)
+# `sph --version` names the git commit the build was configured from (none outside a git checkout).
+execute_process(COMMAND git -C ${CMAKE_SOURCE_DIR} rev-parse --short=12 HEAD
+                OUTPUT_VARIABLE SPH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+target_compile_definitions(sph PRIVATE SPH_GIT_COMMIT="${SPH_GIT_COMMIT}")
 
 if(SPH_BUILD_TESTS)
   enable_testing()

@@ -1,4 +1,5 @@
-// main: the `sph` command line: sph SCENE.yaml [--output DIR] [--set key=value ...] [--quiet].
+// main: the `sph` command line: sph SCENE.yaml [--output DIR] [--set key=value ...] [--restart PATH]
+// [--wall-time SECONDS] [--quiet], or sph --version / --help.
 #include <mpi.h>
 
 #include <csignal>
@@ -12,29 +13,48 @@
 
 namespace {
 
+#ifndef SPH_VERSION
+#define SPH_VERSION "unknown"
+#endif
+#ifndef SPH_GIT_COMMIT
+#define SPH_GIT_COMMIT ""
+#endif
+
 const char* kUsage =
-    "usage: mpirun -np N sph SCENE.yaml [--output DIR] [--set key.path=value ...] [--quiet]\n"
+    "usage: mpirun -np N sph SCENE.yaml [--output DIR] [--set key.path=value ...] [--restart PATH]\n"
+    "                       [--wall-time SECONDS] [--quiet]\n"
+    "       sph --version | --help\n"
     "\n"
     "Runs the SPH scene described by SCENE.yaml (see cases/ and README.md, 'Scene file reference').\n"
     "  --output DIR         write snapshots, used_parameters.yaml and errors.yaml to DIR\n"
-    "                       (default: the scene's output.directory)\n"
+    "                       (default: the scene's output.directory; an empty DIR is refused)\n"
     "  --set key.path=value override any scene key by its dotted path, e.g.\n"
     "                       --set time.dt=0.0025 --set kernel=spiky\n"
     "                       --set initial_conditions.lattices.0.spacing=0.0009375\n"
-    "  --quiet              no progress lines\n"
     "  --restart PATH       continue from a snapshot, or from the newest complete snapshot of a directory\n"
     "  --wall-time SECONDS  write a checkpoint and stop after this much wall time\n"
-    "  --help               this text\n"
+    "  --quiet              no progress lines (by default one every time.progress_seconds = 10 s of\n"
+    "                       wall clock, with the % of the end time done and the ETA)\n"
+    "  --version            the version of sph (and the git commit it was configured from)\n"
+    "  --help, -h           this text\n"
     "On SIGTERM or SIGUSR1 (what Slurm sends before the time limit) the run writes a checkpoint\n"
     "and stops.\n"
     "Exit status: 0 on success, 2 for bad input (scene or command line), 3 when the run fails\n"
     "(blow-up, lost particles, I/O error), 75 when it stopped at a checkpoint (signal or --wall-time).\n";
+
+std::string versionText() {
+  std::string v = std::string("sph ") + SPH_VERSION;
+  const std::string commit = SPH_GIT_COMMIT;
+  if (!commit.empty()) v += " (git " + commit + ")";
+  return v + "\n";
+}
 
 struct CommandLine {
   std::string scene;
   sph::RunOptions options;
   std::vector<std::string> overrides;
   bool help = false;
+  bool version = false;
 };
 
 CommandLine parse(int argc, char** argv) {
@@ -45,12 +65,18 @@ CommandLine parse(int argc, char** argv) {
       if (i + 1 >= argc) throw sph::SceneError(std::string(flag) + " needs a value");
       return argv[++i];
     };
+    auto nonEmpty = [&](const char* flag, const char* what) -> std::string {
+      std::string v = value(flag);
+      if (v.empty()) throw sph::SceneError(std::string(flag) + " needs " + what + ", got an empty argument");
+      return v;
+    };
     if (arg == "--help" || arg == "-h") cl.help = true;
-    else if (arg == "--output") cl.options.outputDirectory = value("--output");
+    else if (arg == "--version") cl.version = true;
+    else if (arg == "--output") cl.options.outputDirectory = nonEmpty("--output", "a directory");
     else if (arg == "--set") cl.overrides.push_back(value("--set"));
     else if (arg.rfind("--set=", 0) == 0) cl.overrides.push_back(arg.substr(6));
     else if (arg == "--quiet") cl.options.quiet = true;
-    else if (arg == "--restart") cl.options.restartFrom = value("--restart");
+    else if (arg == "--restart") cl.options.restartFrom = nonEmpty("--restart", "a snapshot or a directory");
     else if (arg == "--wall-time") {
       const std::string v = value("--wall-time");
       char* end = nullptr;
@@ -62,7 +88,7 @@ CommandLine parse(int argc, char** argv) {
     else if (cl.scene.empty()) cl.scene = arg;
     else throw sph::SceneError("more than one scene file given ('" + cl.scene + "' and '" + arg + "')");
   }
-  if (!cl.help && cl.scene.empty()) throw sph::SceneError("no scene file given (see --help)");
+  if (!cl.help && !cl.version && cl.scene.empty()) throw sph::SceneError("no scene file given (see --help)");
   return cl;
 }
 
@@ -77,6 +103,8 @@ int main(int argc, char** argv) {
     const CommandLine cl = parse(argc, argv);
     if (cl.help) {
       if (rank == 0) std::fputs(kUsage, stdout);
+    } else if (cl.version) {
+      if (rank == 0) std::fputs(versionText().c_str(), stdout);
     } else {
       sph::ParamTree params = sph::ParamTree::fromFile(cl.scene);
       for (const auto& o : cl.overrides) params.applyOverride(o);

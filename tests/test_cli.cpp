@@ -64,6 +64,99 @@ TEST(Cli, HelpPrintsUsageAndExitsZero) {
   }
 }
 
+TEST(Cli, VersionPrintsTheProjectVersion) {
+  const Result r = runSph("--version");
+  EXPECT_EQ(r.status, 0) << SHOW(r);
+  EXPECT_TRUE(contains(r.out, std::string("sph ") + SPH_VERSION)) << "expected version " << SPH_VERSION << ": " << SHOW(r);
+  EXPECT_EQ(count(r.out, "\n"), 1u) << "one line: " << SHOW(r);
+}
+
+TEST(Cli, HelpUsageLineListsEveryOption) {
+  const Result r = runSph("--help");
+  ASSERT_EQ(r.status, 0) << SHOW(r);
+  const std::string usage = r.out.substr(0, r.out.find("\n\n"));  // the usage lines, before the first blank line
+  ASSERT_TRUE(contains(usage, "usage:")) << SHOW(r);
+  for (const char* option : {"--output", "--set", "--restart", "--wall-time", "--quiet", "--version", "--help"}) {
+    EXPECT_TRUE(contains(usage, option)) << option << " is missing from the usage line:\n" << usage;
+    EXPECT_TRUE(contains(r.out.substr(usage.size()), std::string("  ") + option))
+        << option << " is not described: " << SHOW(r);
+  }
+}
+
+TEST(Cli, EmptyOutputDirectoryIsRefused) {
+  TempDir out;
+  const Result r = runSph(quote(kSod) + " --quiet --set time.end=0.01 --output ''");
+  EXPECT_EQ(r.status, 2) << SHOW(r);
+  EXPECT_TRUE(contains(r.err, "--output")) << SHOW(r);
+  EXPECT_TRUE(contains(r.err, "empty")) << SHOW(r);
+  const Result restart = runSph(quote(kSod) + " --quiet --restart '' --output " + quote(out / "run"));
+  EXPECT_EQ(restart.status, 2) << SHOW(restart);
+  EXPECT_TRUE(contains(restart.err, "--restart")) << SHOW(restart);
+}
+
+TEST(Cli, UnknownSetKeyNamesTheArgumentAndTheNearestKey) {
+  TempDir out;
+  Result r = runSph(quote(kSod) + " --quiet --output " + quote(out / "run") + " --set time.frobnicate=1");
+  EXPECT_EQ(r.status, 2) << SHOW(r);
+  EXPECT_TRUE(contains(r.err, "--set time.frobnicate=1")) << SHOW(r);
+  EXPECT_FALSE(contains(r.err, "line 1")) << "reported against the scene file, not the argument: " << SHOW(r);
+  r = runSph(quote(kSod) + " --quiet --output " + quote(out / "run") + " --set time.courrant=0.25");
+  EXPECT_EQ(r.status, 2) << SHOW(r);
+  EXPECT_TRUE(contains(r.err, "--set time.courrant=0.25")) << SHOW(r);
+  EXPECT_TRUE(contains(r.err, "did you mean 'courant'?")) << SHOW(r);
+  r = runSph(quote(kSod) + " --quiet --output " + quote(out / "run") + " --set kernel=cubic_splin");
+  EXPECT_EQ(r.status, 2) << SHOW(r);
+  EXPECT_TRUE(contains(r.err, "--set kernel=cubic_splin")) << SHOW(r);
+  EXPECT_TRUE(contains(r.err, "did you mean 'cubic_spline'?")) << SHOW(r);
+  EXPECT_TRUE(snapshotsIn(out / "run").empty());
+}
+
+TEST(Cli, MisspeltRequiredKeyNamesTheTypo) {
+  TempDir out;
+  std::ifstream in(kBad + "missing_lattice_spacing.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scene = text.str();
+  const auto at = scene.find("density: 1.0");
+  ASSERT_NE(at, std::string::npos) << scene;
+  scene.insert(at, "spacng: 0.0075, ");
+  {
+    std::ofstream(out / "typo.yaml") << scene;
+  }
+  const Result r = runSph(quote(out / "typo.yaml") + " --quiet --output " + quote(out / "run"));
+  EXPECT_EQ(r.status, 2) << SHOW(r);
+  EXPECT_TRUE(contains(r.err, "initial_conditions.lattices.0.spacing")) << SHOW(r);
+  EXPECT_TRUE(contains(r.err, "unknown key 'spacng'")) << SHOW(r);
+  EXPECT_TRUE(contains(r.err, "a typo?")) << SHOW(r);
+}
+
+TEST(Cli, ProgressLinesGiveThePercentDoneAndTheEta) {
+  TempDir out;
+  // progress_seconds 0: a line at every step (the default is one every 10 s of wall clock)
+  const std::string args = quote(kSod) + " --set time.end=0.01 --set time.progress_seconds=0 --output ";
+  for (const std::string& prefix : {std::string(), std::string("mpirun --oversubscribe -np 2")}) {
+    const Result r = runSph(args + quote(out / (prefix.empty() ? "np1" : "np2")), prefix, 60);
+    ASSERT_EQ(r.status, 0) << prefix << ": " << SHOW(r);
+    std::vector<std::string> progress;
+    std::istringstream lines(r.out);
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind("step ", 0) == 0) progress.push_back(line);
+    ASSERT_EQ(progress.size(), 4u) << prefix << ": one line per step of the 4: " << SHOW(r);
+    for (const auto& line : progress) {
+      EXPECT_TRUE(contains(line, "%")) << line;
+      EXPECT_TRUE(contains(line, "ETA ")) << line;
+      EXPECT_TRUE(contains(line, " s (")) << "the time in its unit: " << line;
+    }
+    EXPECT_TRUE(contains(progress.front(), "(25.0% of 0.01 s)")) << progress.front();
+    EXPECT_TRUE(contains(progress.back(), "(100.0% of 0.01 s)")) << progress.back();
+    EXPECT_TRUE(contains(progress.back(), "ETA 0 s")) << progress.back();
+  }
+  // By wall clock only (progress_every unset), a short run prints its last step alone.
+  const Result plain = runSph(quote(kSod) + " --set time.end=0.01 --output " + quote(out / "default"));
+  ASSERT_EQ(plain.status, 0) << SHOW(plain);
+  EXPECT_EQ(count(plain.out, "\nstep "), 1u) << SHOW(plain);
+}
+
 TEST(Cli, NoSceneFileExitsTwo) {
   const Result r = runSph("");
   EXPECT_EQ(r.status, 2) << SHOW(r);

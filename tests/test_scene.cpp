@@ -495,6 +495,20 @@ TEST(ParamsSetArgument, UnknownKeyOfASetArgumentNamesTheArgumentNotTheFile) {
   EXPECT_NE(b.find("argument --set time.dt=abc"), std::string::npos) << b;
 }
 
+TEST(ParamsSetArgument, ProgressKeysAreReadAndChecked) {
+  ParamTree tree = ParamTree::fromString(kTinyScene, "tiny.yaml");
+  tree.applyOverride("time.progress_seconds=2.5");
+  sph::Simulation sim(MPI_COMM_WORLD, tree, kNoOutput);
+  EXPECT_DOUBLE_EQ(sim.scene().time.progressSeconds, 2.5);
+  EXPECT_EQ(sim.scene().time.progressEvery, 10);  // from the file
+  const YAML::Node used = YAML::Load(tree.usedAsYaml());
+  EXPECT_DOUBLE_EQ(used["time"]["progress_seconds"].as<double>(), 2.5);
+
+  ParamTree negative = ParamTree::fromString(kTinyScene, "tiny.yaml");
+  negative.applyOverride("time.progress_seconds=-1");
+  EXPECT_NE(constructError(negative).find("time.progress_seconds"), std::string::npos);
+}
+
 // ------------------------------------------------------------------ the valid scenes
 
 class ValidScene : public ::testing::TestWithParam<std::string> {};

@@ -153,13 +153,19 @@ class Simulation {
   void checkFinite() const;
   void writeSnapshotNow();
   void writeTextFile(const std::string& name, const std::string& text) const;
-  void printProgress(double wallStart, long firstStep) const;
+  /// A progress line on rank 0: step, time with the % of the end time done, step size and limit,
+  /// throughput and the ETA (from the simulated-time rate of this invocation so far).
+  void printProgress(double wallStart, long firstStep);
+  double runStartTime_ = 0.0;     ///< simulated time at the start of this invocation (for the ETA)
+  double lastProgressWall_ = 0.0; ///< MPI_Wtime of the last progress line (rank 0)
+  bool progressDue_ = false;      ///< time.progress_seconds passed: decided by rank 0, shared in the stop vote
   // The run loop (RunLoop.cpp), in the order a run calls them.
   void openOutputs();
   void printStart() const;
   /// step() with the failure handling: the last good state (or the state at a refused fixed step) is written.
   void stepOrWriteLastGoodState();
-  /// A signal or the wall-clock limit: checkpoint; true when the run must stop here.
+  /// A signal or the wall-clock limit: checkpoint; true when the run must stop here. The same
+  /// reduction carries rank 0's decision whether a progress line is due (progressDue_).
   bool checkpointIfStopRequested(double wallStart);
   /// Steady-state sampling and checks due at this step; true when the flow is steady.
   bool steadyStateReached();

@@ -23,6 +23,8 @@ double peakResidentMiB() {
 RunSummary Simulation::run() {
   const double wallStart = MPI_Wtime();
   segmentWallStart_ = wallStart;
+  runStartTime_ = time_;
+  lastProgressWall_ = wallStart;
   if (options_.writeOutput) openOutputs();
   printStart();
   const double endTol = 1e-12 * scene_.time.end;
@@ -43,7 +45,8 @@ RunSummary Simulation::run() {
     const bool steady = steadyStateReached();
     const bool last = steady || !more();
     if (options_.writeOutput && output && !last) writeSnapshotNow();
-    if (step_ % scene_.time.progressEvery == 0 || last) printProgress(wallStart, firstStep);
+    const long every = scene_.time.progressEvery;
+    if (progressDue_ || (every > 0 && step_ % every == 0) || last) printProgress(wallStart, firstStep);
     if (steady) break;
   }
   if (options_.writeOutput) writeSnapshotNow();  // the final state is always written
@@ -108,9 +111,15 @@ void Simulation::stepOrWriteLastGoodState() {
 
 bool Simulation::checkpointIfStopRequested(double wallStart) {
   // A signal (SIGTERM, SIGUSR1 from Slurm) or the wall-clock budget: checkpoint and stop.
-  int stopLocal = stopRequested() ? 1 : 0, stop = 0;
-  if (options_.wallClockLimit > 0 && MPI_Wtime() - wallStart > options_.wallClockLimit) stopLocal = 2;
-  MPI_Allreduce(&stopLocal, &stop, 1, MPI_INT, MPI_MAX, comm_);
+  // The same reduction carries rank 0's decision that a progress line is due (time.progress_seconds
+  // of wall clock since the last one), so that every rank agrees without a collective of its own.
+  const double now = MPI_Wtime();
+  int local[2] = {stopRequested() ? 1 : 0, 0}, global[2] = {0, 0};
+  if (options_.wallClockLimit > 0 && now - wallStart > options_.wallClockLimit) local[0] = 2;
+  if (rank_ == 0 && !options_.quiet && now - lastProgressWall_ >= scene_.time.progressSeconds) local[1] = 1;
+  MPI_Allreduce(local, global, 2, MPI_INT, MPI_MAX, comm_);
+  const int stop = global[0];
+  progressDue_ = global[1] != 0;
   if (!stop) return false;
   const double endTol = 1e-12 * scene_.time.end;
   const bool finished = !(time_ < scene_.time.end - endTol && step_ < scene_.time.maxSteps);

@@ -82,17 +82,48 @@ void Simulation::writeSnapshotNow() {
   ++snapshotIndex_;
 }
 
-void Simulation::printProgress(double wallStart, long firstStep) const {
+namespace {
+
+/// A wall-clock duration in the unit that suits it: "0.42 s", "42 s", "12.5 min", "3.2 h".
+std::string formatDuration(double seconds) {
+  char text[32];
+  if (seconds < 9.95) std::snprintf(text, sizeof text, "%.2g s", seconds);
+  else if (seconds < 99.5) std::snprintf(text, sizeof text, "%.0f s", seconds);
+  else if (seconds < 5940.0) std::snprintf(text, sizeof text, "%.1f min", seconds / 60.0);
+  else std::snprintf(text, sizeof text, "%.1f h", seconds / 3600.0);
+  return text;
+}
+
+}  // namespace
+
+void Simulation::printProgress(double wallStart, long firstStep) {
+  const double now = MPI_Wtime();
+  lastProgressWall_ = now;
   if (options_.quiet || rank_ != 0) return;
-  const double wall = MPI_Wtime() - wallStart;
-  const double rate =
-      wall > 0 ? static_cast<double>(census_.count) * static_cast<double>(step_ - firstStep) / wall : 0.0;
-  std::printf("step %6ld  t = %.6g %s  dt = %.4g %s (%s; limit %.4g %s from %s)  N = %llu  %.3g particle-steps/s\n",
-              step_, time_, scene_.units.time.c_str(), dt_, scene_.units.time.c_str(),
-              scene_.time.mode == TimeConfig::Mode::Fixed ? "fixed" : "adaptive", limit_.dt,
-              scene_.units.time.c_str(), limit_.limit.c_str(),
-              static_cast<unsigned long long>(census_.count), rate);
+  const double wall = now - wallStart;
+  const long steps = step_ - firstStep;
+  const double rate = wall > 0 ? static_cast<double>(census_.count) * static_cast<double>(steps) / wall : 0.0;
+  // % of the end time done, and the ETA from the simulated-time rate of this invocation (or from
+  // the step rate when time.max_steps ends the run first).
+  const double done = scene_.time.end > 0 ? 100.0 * time_ / scene_.time.end : 100.0;
+  std::string eta = "unknown";
+  const double simulated = time_ - runStartTime_;
+  if (time_ >= scene_.time.end * (1.0 - 1e-12) || step_ >= scene_.time.maxSteps) {
+    eta = "0 s";
+  } else if (wall > 0 && simulated > 0) {
+    double left = (scene_.time.end - time_) * wall / simulated;
+    if (steps > 0)
+      left = std::min(left, static_cast<double>(scene_.time.maxSteps - step_) * wall / static_cast<double>(steps));
+    eta = formatDuration(left);
+  }
+  std::printf("step %6ld  t = %.6g %s (%.1f%% of %.6g %s)  dt = %.4g %s (%s; limit %.4g %s from %s)  N = %llu  "
+              "%.3g particle-steps/s  wall %s, ETA %s\n",
+              step_, time_, scene_.units.time.c_str(), done, scene_.time.end, scene_.units.time.c_str(), dt_,
+              scene_.units.time.c_str(), scene_.time.mode == TimeConfig::Mode::Fixed ? "fixed" : "adaptive",
+              limit_.dt, scene_.units.time.c_str(), limit_.limit.c_str(),
+              static_cast<unsigned long long>(census_.count), rate, formatDuration(wall).c_str(), eta.c_str());
   std::fflush(stdout);
+  if (timeseries_) timeseries_->flush();  // keep timeseries.csv as current as the progress lines
 }
 
 void Simulation::recordTimeSeries() {
@@ -111,7 +142,7 @@ void Simulation::recordTimeSeries() {
   std::snprintf(line, sizeof line, "%ld,%.12g,%.6g,%.6g,%s,%.9g,%.9g\n", step_, time_, dt_, limit_.dt,
                 limit_.limit.c_str(), std::sqrt(maxV2), energy);
   *timeseries_ << line;
-  if (step_ % scene_.time.progressEvery == 0) timeseries_->flush();
+  if (scene_.time.progressEvery > 0 && step_ % scene_.time.progressEvery == 0) timeseries_->flush();
 }
 
 void Simulation::writeErrors(const RunSummary& s) const {

@@ -123,8 +123,11 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
   cfg.time.dtMin = time.nonNegative("dt_min", 1e-12 * cfg.time.end);
   cfg.time.maxSteps = time.get<long>("max_steps", 100000000L);
   if (cfg.time.maxSteps <= 0) time.fail("max_steps", "must be positive");
-  cfg.time.progressEvery = time.get<long>("progress_every", 10L);
-  if (cfg.time.progressEvery <= 0) time.fail("progress_every", "must be positive");
+  // Progress lines: every progress_seconds of wall clock (0: every step), and also every
+  // progress_every steps when that is set (0, the default: by wall clock only).
+  cfg.time.progressSeconds = time.nonNegative("progress_seconds", 10.0);
+  cfg.time.progressEvery = time.get<long>("progress_every", 0L);
+  if (cfg.time.progressEvery < 0) time.fail("progress_every", "must not be negative (0: by wall clock only)");
   if (time.has("steady_state")) {
     const ParamNode steady = time.child("steady_state");
     cfg.time.steadyTolerance = steady.positive("tolerance");
@@ -140,6 +143,7 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
   if (root.has("output")) {
     const ParamNode out = root.child("output");
     cfg.output.directory = out.get<std::string>("directory", "output/" + cfg.name);
+    if (cfg.output.directory.empty()) out.fail("directory", "must not be empty (leave the key out for output/" + cfg.name + ")");
     cfg.output.everyTime = out.nonNegative("every_time", 0.0);
     cfg.output.everySteps = out.get<long>("every_steps", 0L);
     if (cfg.output.everySteps < 0) out.fail("every_steps", "must not be negative");

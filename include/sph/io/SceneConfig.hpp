@@ -34,7 +34,8 @@ struct TimeConfig {
   double courant = 0.3;      ///< safety factor of the adaptive step on the stability limit
   double dtMin = 0.0;        ///< floor below which the run stops as collapsed [time]
   long maxSteps = 100000000; ///< hard cap on steps
-  long progressEvery = 10;   ///< print progress every this many steps
+  double progressSeconds = 10.0;  ///< print progress every this many seconds of wall clock (0: every step)
+  long progressEvery = 0;    ///< also print progress every this many steps (0: by wall clock only)
   double steadyTolerance = 0.0;  ///< stop when the relative change of the velocity field over a window is below this (0: off)
   long steadyEvery = 0;          ///< the window, in steps
   int steadyCells = 20;          ///< the velocity field is the mass-weighted mean velocity on this many cells per axis
