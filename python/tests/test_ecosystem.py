@@ -165,8 +165,11 @@ def check_old_layout(workdir):
 
 def plots(ds2, ds3, workdir):
     pngs = []
+    # The mean density of the particles in each pixel; 20 x 20 pixels: a few particles in each
+    # (blast_2d: 60 x 20 particles at 1 cm over 60 cm x 20 cm).
     p = yt.ParticlePlot(ds2, ("PartType0", "particle_position_x"), ("PartType0", "particle_position_y"),
-                        ("PartType0", "Densities"))
+                        ("PartType0", "Densities"), weight_field=("PartType0", "particle_ones"))
+    p.set_buff_size(20)
     pngs += p.save(os.path.join(workdir, "blast_2d_particles.png"))
     s = yt.SlicePlot(ds3, "z", ("gas", "density"))
     pngs += s.save(os.path.join(workdir, "blast_3d_slice.png"))
