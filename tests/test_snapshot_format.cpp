@@ -4,7 +4,7 @@
 // SolverDimension), /Units with the cgs factors, the Policy/Cosmology/Parameters/HydroScheme/
 // SubgridScheme/Code groups, SWIFT's per-dataset unit attributes from each field's quantity,
 // Coordinates inside [0, BoxSize) while readSnapshot returns the solver's positions bit for bit, an
-// integer RestartSnapshotIndex; the unit system (known names, cgs factors, simplified strings); and
+// integer RestartSnapshotIndex; a file in the older layout still read; the unit system (known names, cgs factors, simplified strings); and
 // a scene with an unknown unit refused (exit 2, key and known names in the message).
 #include <gtest/gtest.h>
 #include <hdf5.h>
@@ -265,6 +265,87 @@ TEST_F(SnapshotFormat, SwiftHeaderUnitsAndShiftedCoordinates) {
   }
   for (std::size_t i = 0; i < nWall; ++i)
     EXPECT_EQ(s.boundary.pos[nWall * static_cast<std::size_t>(rank) + i], wall.pos[i]);
+}
+
+namespace {
+void writeAttr(hid_t obj, const char* name, hid_t type, const void* data, hsize_t n, bool scalar = false) {
+  hid_t space = scalar ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, nullptr);
+  hid_t a = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(a, type, data);
+  H5Aclose(a);
+  H5Sclose(space);
+}
+void writeText(hid_t obj, const char* name, const std::string& value) {
+  hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, value.size() + 1);
+  writeAttr(obj, name, t, value.c_str(), 1, true);
+  H5Tclose(t);
+}
+void writeData(hid_t g, const char* name, hid_t type, const void* data, hsize_t n, hsize_t comps) {
+  const hsize_t dims[2] = {n, comps};
+  hid_t space = H5Screate_simple(comps == 1 ? 1 : 2, dims, nullptr);
+  hid_t d = H5Dcreate2(g, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  H5Dclose(d);
+  H5Sclose(space);
+}
+}  // namespace
+
+/// A file in the layout before the SWIFT one (scalar header values, NumPart_Total of 2, BoxMin,
+/// unit names as strings in /Units, unshifted coordinates, RestartSnapshotIndex a double) still reads.
+TEST_F(SnapshotFormat, OlderLayoutStillReads) {
+  const std::string path = dir + "/old.h5";
+  const std::size_t n = 3;
+  if (commRank() == 0) {
+    hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t h = H5Gcreate2(f, "/Header", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const double time = 0.25, box[3] = {2, 1, 0}, lo[3] = {-1, -0.5, 0}, index = 4;
+    const std::int64_t step = 9;
+    const std::int32_t dim = 2;
+    const std::uint64_t num[2] = {n, 0};
+    writeAttr(h, "Time", H5T_NATIVE_DOUBLE, &time, 1, true);
+    writeAttr(h, "Step", H5T_NATIVE_INT64, &step, 1, true);
+    writeAttr(h, "Dimension", H5T_NATIVE_INT32, &dim, 1, true);
+    writeAttr(h, "NumPart_Total", H5T_NATIVE_UINT64, num, 2);
+    writeAttr(h, "BoxSize", H5T_NATIVE_DOUBLE, box, 3);
+    writeAttr(h, "BoxMin", H5T_NATIVE_DOUBLE, lo, 3);
+    writeAttr(h, "RestartSnapshotIndex", H5T_NATIVE_DOUBLE, &index, 1);
+    writeText(h, "Scene", "old");
+    writeText(h, "Kernel", "cubic_spline");
+    H5Gclose(h);
+    hid_t u = H5Gcreate2(f, "/Units", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    writeText(u, "Length", "cm");
+    writeText(u, "Mass", "g");
+    writeText(u, "Time", "ms");
+    H5Gclose(u);
+    hid_t g = H5Gcreate2(f, "/PartType0", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const std::uint64_t ids[n] = {0, 1, 2};
+    const double pos[3 * n] = {-0.9, -0.4, 0, 0.1, 0.2, 0, 0.7, 0.3, 0}, vel[3 * n] = {}, one[n] = {1, 1, 1};
+    const std::int32_t mat[n] = {};
+    writeData(g, "ParticleIDs", H5T_NATIVE_UINT64, ids, n, 1);
+    writeData(g, "Coordinates", H5T_NATIVE_DOUBLE, pos, n, 3);
+    writeData(g, "Velocities", H5T_NATIVE_DOUBLE, vel, n, 3);
+    writeData(g, "Accelerations", H5T_NATIVE_DOUBLE, vel, n, 3);
+    for (const char* name : {"Masses", "Densities", "Pressures", "SmoothingLengths"})
+      writeData(g, name, H5T_NATIVE_DOUBLE, one, n, 1);
+    writeData(g, "MaterialIDs", H5T_NATIVE_INT32, mat, n, 1);
+    H5Gclose(g);
+    H5Fclose(f);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  const SnapshotContents s = readSnapshot(MPI_COMM_WORLD, path);
+  EXPECT_EQ(s.header.dimension, 2);
+  EXPECT_EQ(s.header.step, 9);
+  EXPECT_EQ(s.header.boxMin, (Vec3{-1, -0.5, 0}));
+  EXPECT_EQ(s.header.boxSize, (Vec3{2, 1, 0}));
+  EXPECT_EQ(s.header.units.length, "cm");
+  EXPECT_EQ(s.header.units.time, "ms");
+  ASSERT_EQ(s.fluid.size(), n);
+  EXPECT_EQ(s.fluid.pos[0], (Vec3{-0.9, -0.4, 0}));  // no shift to undo
+  EXPECT_EQ(s.fluid.pos[2], (Vec3{0.7, 0.3, 0}));
+  ASSERT_EQ(s.header.extraAttributes.size(), 1u);
+  EXPECT_EQ(s.header.extraAttributes[0].first, "RestartSnapshotIndex");
+  EXPECT_EQ(s.header.extraAttributes[0].second, std::vector<double>{4.0});
 }
 
 /// Reserved names (the SWIFT header's) are refused as extra attributes.
