@@ -6,11 +6,27 @@
 #include <mpi.h>
 #include <stdio.h>
 
-enum { kAllreduce, kReduce, kBcast, kAlltoall, kAlltoallv, kAllgather, kAllgatherv, kGather, kGatherv,
-       kExscan, kBarrier, kIsend, kIrecv, kSend, kRecv, kCount };
-static const char* const kNames[kCount] = {"Allreduce", "Reduce", "Bcast", "Alltoall", "Alltoallv", "Allgather",
-                                           "Allgatherv", "Gather", "Gatherv", "Exscan", "Barrier", "Isend",
-                                           "Irecv", "Send", "Recv"};
+enum {
+  kAllreduce,
+  kReduce,
+  kBcast,
+  kAlltoall,
+  kAlltoallv,
+  kAllgather,
+  kAllgatherv,
+  kGather,
+  kGatherv,
+  kExscan,
+  kBarrier,
+  kIsend,
+  kIrecv,
+  kSend,
+  kRecv,
+  kCount
+};
+static const char* const kNames[kCount] = {"Allreduce", "Reduce",     "Bcast",  "Alltoall", "Alltoallv",
+                                           "Allgather", "Allgatherv", "Gather", "Gatherv",  "Exscan",
+                                           "Barrier",   "Isend",      "Irecv",  "Send",     "Recv"};
 static long long calls[kCount];
 
 int MPI_Allreduce(const void* s, void* r, int n, MPI_Datatype t, MPI_Op o, MPI_Comm c) {
@@ -83,7 +99,8 @@ int MPI_Finalize(void) {
   char line[1024];
   int used = snprintf(line, sizeof line, "mpi_call_counter rank %d:", rank);
   for (int k = 0; k < kCount && used < (int)sizeof line; ++k)
-    used += snprintf(line + used, sizeof line - (size_t)used, " %s %lld%s", kNames[k], calls[k], k + 1 < kCount ? "," : "");
+    used +=
+        snprintf(line + used, sizeof line - (size_t)used, " %s %lld%s", kNames[k], calls[k], k + 1 < kCount ? "," : "");
   fprintf(stderr, "%s\n", line);
   return PMPI_Finalize();
 }

@@ -83,8 +83,7 @@ CommandLine parse(int argc, char** argv) {
       cl.options.wallClockLimit = std::strtod(v.c_str(), &end);
       if (end == v.c_str() || *end != '\0' || !(cl.options.wallClockLimit > 0))
         throw sph::SceneError("--wall-time needs a positive number of seconds, got '" + v + "'");
-    }
-    else if (!arg.empty() && arg[0] == '-') throw sph::SceneError("unknown option '" + arg + "' (see --help)");
+    } else if (!arg.empty() && arg[0] == '-') throw sph::SceneError("unknown option '" + arg + "' (see --help)");
     else if (cl.scene.empty()) cl.scene = arg;
     else throw sph::SceneError("more than one scene file given ('" + cl.scene + "' and '" + arg + "')");
   }

@@ -33,8 +33,7 @@ struct TempDir {
   fs::path path;
   TempDir() {
     static int counter = 0;
-    path = fs::temp_directory_path() /
-           ("sph_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    path = fs::temp_directory_path() / ("sph_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
     fs::remove_all(path);
     fs::create_directories(path);
   }
@@ -58,9 +57,8 @@ inline Result runSph(const std::string& args, const std::string& prefix = "", in
   for (const char* name : {"PATH", "HOME", "LD_LIBRARY_PATH", "ASAN_OPTIONS", "UBSAN_OPTIONS", "LSAN_OPTIONS"})
     if (const char* v = std::getenv(name)) env += std::string(" ") + name + "=" + quote(v);
   env += " OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1";
-  const std::string cmd = env + " timeout " + std::to_string(timeoutSeconds) + " " + prefix + " " +
-                          quote(SPH_BINARY) + " " + args + " >" + quote(capture / "out") + " 2>" +
-                          quote(capture / "err") + " </dev/null";
+  const std::string cmd = env + " timeout " + std::to_string(timeoutSeconds) + " " + prefix + " " + quote(SPH_BINARY) +
+                          " " + args + " >" + quote(capture / "out") + " 2>" + quote(capture / "err") + " </dev/null";
   Result r;
   const auto start = std::chrono::steady_clock::now();
   const int raw = std::system(cmd.c_str());
@@ -70,6 +68,5 @@ inline Result runSph(const std::string& args, const std::string& prefix = "", in
   r.err = slurp(capture.path / "err");
   return r;
 }
-
 
 }  // namespace sphtest

@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
+#include "process_support.hpp"
 #include "sph/Simulation.hpp"
 #include "sph/io/Params.hpp"
 #include "sph/io/Snapshot.hpp"
-#include "process_support.hpp"
 
 namespace fs = std::filesystem;
 
@@ -67,7 +67,8 @@ TEST(Cli, HelpPrintsUsageAndExitsZero) {
 TEST(Cli, VersionPrintsTheProjectVersion) {
   const Result r = runSph("--version");
   EXPECT_EQ(r.status, 0) << SHOW(r);
-  EXPECT_TRUE(contains(r.out, std::string("sph ") + SPH_VERSION)) << "expected version " << SPH_VERSION << ": " << SHOW(r);
+  EXPECT_TRUE(contains(r.out, std::string("sph ") + SPH_VERSION))
+      << "expected version " << SPH_VERSION << ": " << SHOW(r);
   EXPECT_EQ(count(r.out, "\n"), 1u) << "one line: " << SHOW(r);
 }
 
@@ -120,9 +121,7 @@ TEST(Cli, MisspeltRequiredKeyNamesTheTypo) {
   const auto at = scene.find("density: 1.0");
   ASSERT_NE(at, std::string::npos) << scene;
   scene.insert(at, "spacng: 0.0075, ");
-  {
-    std::ofstream(out / "typo.yaml") << scene;
-  }
+  { std::ofstream(out / "typo.yaml") << scene; }
   const Result r = runSph(quote(out / "typo.yaml") + " --quiet --output " + quote(out / "run"));
   EXPECT_EQ(r.status, 2) << SHOW(r);
   EXPECT_TRUE(contains(r.err, "initial_conditions.lattices.0.spacing")) << SHOW(r);
@@ -226,11 +225,13 @@ TEST(Cli, UnstableFixedStepIsRefusedWithTheLimit) {
 TEST(Cli, BadSceneOnTwoRanksEndsPromptly) {
   TempDir out;
   const std::string mpirun = "mpirun --oversubscribe -np 2";
-  struct Case { const char* file; const char* expect; };
-  for (const Case c : {Case{"unknown_time_key.yaml", "time.dtt"},
-                       Case{"seed_fixed_step_unstable.yaml", "stability limit"},
-                       Case{"duplicate_material_name.yaml", "defined twice"},
-                       Case{"missing_lattice_spacing.yaml", "spacing"}}) {
+  struct Case {
+    const char* file;
+    const char* expect;
+  };
+  for (const Case c :
+       {Case{"unknown_time_key.yaml", "time.dtt"}, Case{"seed_fixed_step_unstable.yaml", "stability limit"},
+        Case{"duplicate_material_name.yaml", "defined twice"}, Case{"missing_lattice_spacing.yaml", "spacing"}}) {
     const Result r = runSph(quote(kBad + c.file) + " --quiet --output " + quote(out / "run"), mpirun, 60);
     EXPECT_NE(r.status, 0) << c.file << ": " << SHOW(r);
     EXPECT_NE(r.status, 124) << c.file << ": mpirun -np 2 hung (killed after 60 s)";
@@ -275,9 +276,9 @@ TEST(Cli, ShortRunWritesSnapshotsParametersAndErrors) {
 
   ASSERT_TRUE(fs::exists(dir / "used_parameters.yaml"));
   const YAML::Node used = YAML::LoadFile((dir / "used_parameters.yaml").string());
-  EXPECT_DOUBLE_EQ(used["time"]["end"].as<double>(), 0.01);    // the override
-  EXPECT_DOUBLE_EQ(used["time"]["dt"].as<double>(), 0.0025);   // from the file
-  EXPECT_DOUBLE_EQ(used["time"]["courant"].as<double>(), 0.3); // a default
+  EXPECT_DOUBLE_EQ(used["time"]["end"].as<double>(), 0.01);     // the override
+  EXPECT_DOUBLE_EQ(used["time"]["dt"].as<double>(), 0.0025);    // from the file
+  EXPECT_DOUBLE_EQ(used["time"]["courant"].as<double>(), 0.3);  // a default
   EXPECT_EQ(used["output"]["directory"].as<std::string>(), "output/sod_cubic_spline");
 
   ASSERT_TRUE(fs::exists(dir / "errors.yaml"));

@@ -89,7 +89,7 @@ TEST(ArtificialConductivity, ConservesEnergyAndHeatFlowsFromHotToCold) {
   EXPECT_LT(std::fabs(total), 1e-14 * magnitude);  // sum_i m_i de_i/dt = 0: pairwise antisymmetric
   for (std::size_t i = 0; i < l.p.nOwned; ++i) {
     const double x = l.p.pos[i].x;
-    if (x > 0.38 && x < 0.4) {  // within the support 2h = 0.03 of a particle across the jump
+    if (x > 0.38 && x < 0.4) {                             // within the support 2h = 0.03 of a particle across the jump
       EXPECT_LT(rate[i], 0.0) << particleMessage(l.p, i);  // hot side cools
     } else if (x > 0.4 && x < 0.42) {
       EXPECT_GT(rate[i], 0.0) << particleMessage(l.p, i);  // cold side warms
@@ -128,7 +128,8 @@ TEST(ArtificialConductivity, StrengthIsThePairMeanOfTheMaterialsAlphas) {
   }
   // Across the jump every contributing pair joins alpha 1 (left, material 0) with alpha 0 (right,
   // material 1): half the rate of alpha 1 everywhere.
-  for (std::size_t i = 0; i < a.p.nOwned; ++i) EXPECT_NEAR(rc[i], 0.5 * ra[i], 1e-15 * std::fabs(ra[i])) << particleMessage(c.p, i);
+  for (std::size_t i = 0; i < a.p.nOwned; ++i)
+    EXPECT_NEAR(rc[i], 0.5 * ra[i], 1e-15 * std::fabs(ra[i])) << particleMessage(c.p, i);
 }
 
 TEST(ArtificialConductivity, SceneDeclaresFillsAndWritesItsField) {

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <numeric>
 #include <cmath>
+#include <numeric>
 #include <random>
 
 #include "sph/parallel/Decomposition.hpp"
@@ -17,11 +17,13 @@ std::vector<Vec3> latticePoints(int dim, int n) {
   std::vector<Vec3> x;
   for (int k = 0; k < (dim == 3 ? n : 1); ++k)
     for (int j = 0; j < (dim >= 2 ? n : 1); ++j)
-      for (int i = 0; i < n; ++i) x.push_back(Vec3{(i + 0.5) / n, dim >= 2 ? (j + 0.5) / n : 0.0, dim == 3 ? (k + 0.5) / n : 0.0});
+      for (int i = 0; i < n; ++i)
+        x.push_back(Vec3{(i + 0.5) / n, dim >= 2 ? (j + 0.5) / n : 0.0, dim == 3 ? (k + 0.5) / n : 0.0});
   return x;
 }
 
-std::vector<double> workPerRank(const Decomposition& d, int ranks, const std::vector<Vec3>& x, const std::vector<double>& w) {
+std::vector<double> workPerRank(const Decomposition& d, int ranks, const std::vector<Vec3>& x,
+                                const std::vector<double>& w) {
   std::vector<double> work(static_cast<std::size_t>(ranks), 0.0);
   for (std::size_t k = 0; k < x.size(); ++k) work[static_cast<std::size_t>(d.owner(x[k]))] += w[k];
   return work;

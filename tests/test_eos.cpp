@@ -173,10 +173,10 @@ struct Till {
 // (g/cm^3 x 1000, erg/cm^3 x 0.1, erg/g x 1e-4).
 //                 rho_0    a    b    A              B              E_0
 //                 E_iv            E_cv            alpha beta
-const Till kBasalt{2.7e3,   0.5, 1.5, 2.67e11 * 0.1, 2.67e11 * 0.1, 4.87e12 * 1e-4,
-                   4.72e10 * 1e-4, 1.82e11 * 1e-4, 5.0,  5.0};
-const Till kIce{0.917e3,    0.3, 0.1, 9.47e10 * 0.1, 9.47e10 * 0.1, 1.0e11 * 1e-4,
-                7.73e9 * 1e-4,    3.04e10 * 1e-4, 10.0, 5.0};
+const Till kBasalt{2.7e3,          0.5, 1.5, 2.67e11 * 0.1, 2.67e11 * 0.1, 4.87e12 * 1e-4, 4.72e10 * 1e-4,
+                   1.82e11 * 1e-4, 5.0, 5.0};
+const Till kIce{0.917e3,        0.3,  0.1, 9.47e10 * 0.1, 9.47e10 * 0.1, 1.0e11 * 1e-4, 7.73e9 * 1e-4,
+                3.04e10 * 1e-4, 10.0, 5.0};
 // A made-up material whose E_0 is of the order of its vaporisation energies, so that every term of
 // the derivatives (w - 1 = e/(E_0 eta^2) not small, alpha and beta terms) weighs in.
 const Till kStiff{1000.0, 0.4, 1.2, 5.0e9, 2.0e9, 2.0e6, 1.0e6, 4.0e6, 3.0, 2.0};
@@ -188,10 +188,16 @@ struct BranchState {
 };
 std::vector<BranchState> branchStates(const Till& m) {
   const double mid = 0.5 * (m.Eiv + m.Ecv);
-  return {{"compressed", 1.2, 0.5 * m.Eiv},  {"compressed", 1.5, 3.0 * m.Ecv}, {"compressed", 1.02, 0.3 * m.Ecv},
-          {"cold expanded", 0.95, 0.5 * m.Eiv}, {"cold expanded", 0.99, 0.9 * m.Eiv},
-          {"expanded", 0.5, 2.0 * m.Ecv},     {"expanded", 0.8, 1.5 * m.Ecv},  {"expanded", 0.95, 4.0 * m.Ecv},
-          {"hybrid", 0.7, mid},               {"hybrid", 0.9, m.Eiv + 0.2 * (m.Ecv - m.Eiv)},
+  return {{"compressed", 1.2, 0.5 * m.Eiv},
+          {"compressed", 1.5, 3.0 * m.Ecv},
+          {"compressed", 1.02, 0.3 * m.Ecv},
+          {"cold expanded", 0.95, 0.5 * m.Eiv},
+          {"cold expanded", 0.99, 0.9 * m.Eiv},
+          {"expanded", 0.5, 2.0 * m.Ecv},
+          {"expanded", 0.8, 1.5 * m.Ecv},
+          {"expanded", 0.95, 4.0 * m.Ecv},
+          {"hybrid", 0.7, mid},
+          {"hybrid", 0.9, m.Eiv + 0.2 * (m.Ecv - m.Eiv)},
           {"hybrid", 0.97, m.Eiv + 0.9 * (m.Ecv - m.Eiv)}};
 }
 
@@ -365,16 +371,18 @@ TEST(TillotsonEos, PresetsAreBenzAndAsphaugTableII) {
     EXPECT_NEAR(softer->referenceSoundSpeed(), std::sqrt(1.0e9 / m.rho0), 1e-12 * std::sqrt(1.0e9 / m.rho0));
   }
   // Without rho_0 the material's rest_density is the reference density.
-  const auto fromRest = eosOf("{type: tillotson, a: 0.5, b: 1.5, A: 4.0e10, B: 1.0e10, E_0: 1.0e8, E_iv: 1.0e6, "
-                              "E_cv: 1.0e7, alpha: 5, beta: 5}",
-                              4000.0);
+  const auto fromRest = eosOf(
+      "{type: tillotson, a: 0.5, b: 1.5, A: 4.0e10, B: 1.0e10, E_0: 1.0e8, E_iv: 1.0e6, "
+      "E_cv: 1.0e7, alpha: 5, beta: 5}",
+      4000.0);
   EXPECT_NEAR(fromRest->referenceSoundSpeed(), std::sqrt(1.0e7), 1e-9);
   EXPECT_EQ(fromRest->pressure(4000.0, 0.0), 0.0);
 }
 
 TEST(TillotsonEos, RefusesBadParametersAndUnknownKeysNamingTheKey) {
-  const std::string full = "type: tillotson, a: 0.5, b: 1.5, A: 2.67e10, B: 2.67e10, E_0: 4.87e8, E_iv: 4.72e6, "
-                           "E_cv: 1.82e7, alpha: 5, beta: 5";
+  const std::string full =
+      "type: tillotson, a: 0.5, b: 1.5, A: 2.67e10, B: 2.67e10, E_0: 4.87e8, E_iv: 4.72e6, "
+      "E_cv: 1.82e7, alpha: 5, beta: 5";
   EXPECT_EQ(tillotsonError("{" + full + ", rho_0: 2700}"), "");
   EXPECT_EQ(tillotsonError("{" + full + "}", 2700.0), "");  // rho_0 from rest_density
   const auto refused = [&](const std::string& yaml, double rho0, const std::string& key, const std::string& what) {

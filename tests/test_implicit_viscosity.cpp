@@ -3,11 +3,11 @@
 // beyond the explicit limit; the Poiseuille steady state of the explicit solver; 1-rank equality.
 #include <gtest/gtest.h>
 #include <mpi.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <sstream>
-#include <unistd.h>
 
 #include "sph/Simulation.hpp"
 
@@ -88,13 +88,14 @@ TEST(ImplicitViscosity, ShearWaveDecaysAtTheRateTheExplicitSolverMeasures) {
   const double perHalfStep = std::pow(initialAmplitude(n) / a, 1.0 / (2.0 * steps));
   const double ratioImplicit = (perHalfStep - 1.0) / (kK2 * 0.5 * dt) / kMu;
   // the same discrete operator: the two agree to the explicit scheme's O(nu k^2 dt) ~ 0.5 % error
-  EXPECT_NEAR(ratioImplicit / ratioExplicit, 1.0, 0.01) << "implicit " << ratioImplicit << ", explicit " << ratioExplicit;
+  EXPECT_NEAR(ratioImplicit / ratioExplicit, 1.0, 0.01)
+      << "implicit " << ratioImplicit << ", explicit " << ratioExplicit;
   // The operator's own error (not the integrator's): measured nu_h / nu = 0.956 at 20 particles per
   // wavelength and 0.976 at 40 (the kernel smoothing, O(k h)^2, on top of the ~1.7 % lattice error of
   // the Morris sum at h = 2 dx that does not shrink with h / dx fixed, cf. the quadratic-shear test).
   const double ratioFine = explicitViscosityRatio(2 * n);
-  EXPECT_LT(1.0 - ratioFine, 0.7 * (1.0 - ratioExplicit)) << "nu_h / nu = " << ratioExplicit << " (n = 20), "
-                                                          << ratioFine << " (n = 40)";
+  EXPECT_LT(1.0 - ratioFine, 0.7 * (1.0 - ratioExplicit))
+      << "nu_h / nu = " << ratioExplicit << " (n = 20), " << ratioFine << " (n = 40)";
   EXPECT_NEAR(ratioExplicit, 1.0, 0.05);
   EXPECT_NEAR(ratioFine, 1.0, 0.03);
 }
@@ -123,7 +124,7 @@ ParamTree poiseuille(bool implicit) {
   if (implicit) {
     t.applyOverride("physics.laminar_viscosity.implicit=true");
     t.applyOverride("physics.laminar_viscosity.tolerance=1e-13");
-    t.applyOverride("time.dt=1.0e-2");  // 8 times the explicit limit 1.25e-3 s
+    t.applyOverride("time.dt=1.0e-2");                   // 8 times the explicit limit 1.25e-3 s
     t.applyOverride("time.steady_state.every_steps=5");  // the same 0.05 s window
     t.applyOverride("time.steady_state.sample_every=1");
   }
@@ -185,7 +186,8 @@ TEST_P(ImplicitAcrossRanks, OneRankAndAllRanksAgree) {
 // step must then see the rebuilt neighbour lists and halo)
 INSTANTIATE_TEST_SUITE_P(Decompositions, ImplicitAcrossRanks,
                          ::testing::Values(std::vector<std::string>{},
-                                           std::vector<std::string>{"decomposition={rebalance_every: 1, imbalance: 1.0}"}));
+                                           std::vector<std::string>{
+                                               "decomposition={rebalance_every: 1, imbalance: 1.0}"}));
 
 TEST(ImplicitViscosity, RestartContinuesTheRunExactly) {
   // the implicit half step at the start of a step needs the neighbour lists: a restart rebuilds them
@@ -193,7 +195,8 @@ TEST(ImplicitViscosity, RestartContinuesTheRunExactly) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   long pid = static_cast<long>(::getpid());
   MPI_Bcast(&pid, 1, MPI_LONG, 0, MPI_COMM_WORLD);
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("sph_implicit_restart_" + std::to_string(pid));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("sph_implicit_restart_" + std::to_string(pid));
   if (rank == 0) std::filesystem::remove_all(dir);
   MPI_Barrier(MPI_COMM_WORLD);
   auto scene = [] {

@@ -33,7 +33,11 @@ using namespace sph;
 
 namespace {
 
-int worldRank() { int r = 0; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
+int worldRank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
 
 /// A directory agreed by all ranks (rank 0 creates it), removed at the end of the test.
 struct SharedDir {
@@ -42,8 +46,8 @@ struct SharedDir {
     char name[256] = {0};
     if (worldRank() == 0) {
       static int counter = 0;
-      const fs::path p = fs::temp_directory_path() /
-                         ("sph_icfile_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+      const fs::path p =
+          fs::temp_directory_path() / ("sph_icfile_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
       fs::remove_all(p);
       fs::create_directories(p);
       std::snprintf(name, sizeof name, "%s", p.string().c_str());
@@ -65,7 +69,7 @@ struct Dataset {
   std::string name;
   std::vector<double> values;  ///< rows x cols
   std::size_t cols = 1;
-  bool integer = false;        ///< written as int64 (MaterialIDs, ParticleIDs)
+  bool integer = false;  ///< written as int64 (MaterialIDs, ParticleIDs)
 };
 
 struct IcGroup {
@@ -93,8 +97,8 @@ void writeIcFile(const std::string& path, const std::vector<IcGroup>& groups,
       for (const Dataset& d : g.datasets) {
         const hsize_t dims[2] = {d.values.size() / d.cols, d.cols};
         const hid_t space = H5Screate_simple(d.cols == 1 ? 1 : 2, dims, nullptr);
-        const hid_t ds = H5Dcreate2(gid, d.name.c_str(), d.integer ? H5T_STD_I64LE : H5T_IEEE_F64LE, space,
-                                    H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        const hid_t ds = H5Dcreate2(gid, d.name.c_str(), d.integer ? H5T_STD_I64LE : H5T_IEEE_F64LE, space, H5P_DEFAULT,
+                                    H5P_DEFAULT, H5P_DEFAULT);
         if (d.integer) {
           std::vector<long long> v(d.values.begin(), d.values.end());
           H5Dwrite(ds, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
@@ -124,7 +128,8 @@ std::string scene2d(const std::string& file, const std::string& extraIc = "") {
          "    eos: {type: ideal_gas, gamma: 1.4}\n"
          "initial_conditions:\n"
          "  builder: file\n"
-         "  file: " + file + "\n" + extraIc +
+         "  file: " +
+         file + "\n" + extraIc +
          "kernel: cubic_spline\n"
          "smoothing_length: {mode: constant, value: 0.15}\n"
          "physics: {summation_density: {}, equation_of_state: {}, pressure_gradient: {}}\n"
@@ -255,12 +260,14 @@ GatheredParticles runSod(const std::vector<std::string>& overrides, const std::s
 
 double largestDifference(const GatheredParticles& a, const GatheredParticles& b) {
   double worst = 0;
-  auto rel = [](double x, double y, double floor) { return std::fabs(x - y) / std::max({std::fabs(x), std::fabs(y), floor}); };
+  auto rel = [](double x, double y, double floor) {
+    return std::fabs(x - y) / std::max({std::fabs(x), std::fabs(y), floor});
+  };
   for (std::size_t i = 0; i < a.id.size(); ++i) {
     for (int d = 0; d < 3; ++d) worst = std::max(worst, rel(a.pos[i][d], b.pos[i][d], 1e-300));
     for (int d = 0; d < 3; ++d) worst = std::max(worst, rel(a.vel[i][d], b.vel[i][d], 1e-12));
-    worst = std::max({worst, rel(a.rho[i], b.rho[i], 1e-300), rel(a.u[i], b.u[i], 1e-300),
-                      rel(a.mass[i], b.mass[i], 1e-300)});
+    worst = std::max(
+        {worst, rel(a.rho[i], b.rho[i], 1e-300), rel(a.u[i], b.u[i], 1e-300), rel(a.mass[i], b.mass[i], 1e-300)});
   }
   return worst;
 }
@@ -268,14 +275,18 @@ double largestDifference(const GatheredParticles& a, const GatheredParticles& b)
 /// Sod with a domain wide enough for the free ends, 2N steps of the fixed step, snapshot at step N.
 const int kN = 20;
 std::vector<std::string> sodOverrides(const std::string& physics) {
-  std::vector<std::string> o = {"domain={min: [-1.0], max: [1.0]}", "physics=" + physics, "analysis={}",
-                                "output.every_time=0", "output.every_steps=" + std::to_string(kN),
+  std::vector<std::string> o = {"domain={min: [-1.0], max: [1.0]}",
+                                "physics=" + physics,
+                                "analysis={}",
+                                "output.every_time=0",
+                                "output.every_steps=" + std::to_string(kN),
                                 "time.max_steps=" + std::to_string(2 * kN)};
   return o;
 }
 const char* kPositionOnlyPhysics = "{summation_density: {}, equation_of_state: {}, pressure_gradient: {}}";
-const char* kFullPhysics = "{summation_density: {}, equation_of_state: {}, pressure_gradient: {}, "
-                           "artificial_viscosity: {alpha: 1.0, beta: 2.0, eta2_factor: 0.01}, energy_equation: {}}";
+const char* kFullPhysics =
+    "{summation_density: {}, equation_of_state: {}, pressure_gradient: {}, "
+    "artificial_viscosity: {alpha: 1.0, beta: 2.0, eta2_factor: 0.01}, energy_equation: {}}";
 
 /// The run from snapshot_0001 (step N) of `whole` as builder: file, for the remaining N steps.
 GatheredParticles continueFromSnapshot(const std::string& physics, const std::string& whole, const std::string& out) {

@@ -32,7 +32,7 @@ Particles randomParticles(int dim, std::size_t owned, std::size_t halo, unsigned
 
 /// Neighbours of particle i as (id, W, G) sorted by id.
 std::vector<std::tuple<std::uint64_t, double, double>> listOf(const Particles& p, const NeighbourList& nl,
-                                                                std::size_t i) {
+                                                              std::size_t i) {
   std::vector<std::tuple<std::uint64_t, double, double>> out;
   for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) out.emplace_back(p.id[nl.index[k]], nl.W[k], nl.G[k]);
   std::sort(out.begin(), out.end());
@@ -105,7 +105,8 @@ TEST(NeighbourSearch, OrderWithinListIsIndependentOfStorageOrder) {
     for (std::size_t k = 0; k < na.offset[i + 1] - na.offset[i]; ++k) {
       EXPECT_EQ(a.id[na.index[na.offset[i] + k]], b.id[nb.index[nb.offset[j] + k]])
           << sphtest::particle(a.id[i], a.pos[i]) << ", neighbour " << k;
-      EXPECT_EQ(na.W[na.offset[i] + k], nb.W[nb.offset[j] + k]) << sphtest::particle(a.id[i], a.pos[i]) << ", neighbour " << k;
+      EXPECT_EQ(na.W[na.offset[i] + k], nb.W[nb.offset[j] + k])
+          << sphtest::particle(a.id[i], a.pos[i]) << ", neighbour " << k;
     }
   }
 }
@@ -114,7 +115,8 @@ TEST(NeighbourSearch, RefusesCellsSmallerThanTheSupport) {
   Particles p = randomParticles(1, 10, 0, 3u);
   CellGrid grid{Vec3{-2, 0, 0}, 0.1, 1};
   NeighbourList nl;
-  EXPECT_THROW(buildNeighbourList(p, KernelPair{CubicSplineKernel{}, CubicSplineKernel{}}, grid, nl), std::runtime_error);
+  EXPECT_THROW(buildNeighbourList(p, KernelPair{CubicSplineKernel{}, CubicSplineKernel{}}, grid, nl),
+               std::runtime_error);
 }
 
 }  // namespace

@@ -16,8 +16,16 @@ using namespace sph;
 
 namespace {
 
-int worldRank() { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
-int worldSize() { int s; MPI_Comm_size(MPI_COMM_WORLD, &s); return s; }
+int worldRank() {
+  int r;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+int worldSize() {
+  int s;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
 
 ParamTree loadScene(const std::string& file, const std::vector<std::string>& overrides) {
   ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/" + file);
@@ -83,40 +91,40 @@ TEST_P(OneVersusTwoRanks, SameParticlesById) {
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, OneVersusTwoRanks,
-    ::testing::Values(SceneCase{"cases/sod_gaussian.yaml", {}}, SceneCase{"cases/sod_cubic_spline.yaml", {}},
-                      SceneCase{"cases/sod_mixed.yaml", {}}, SceneCase{"cases/sod_spiky.yaml", {"time.end=0.1"}},
-                      // variable smoothing length and adaptive steps
-                      SceneCase{"cases/sod_cubic_spline.yaml",
-                                {"smoothing_length={mode: variable, eta: 2.0}", "time.mode=adaptive", "time.dt=0"}},
-                      SceneCase{"tests/scenes/blast_2d.yaml", {}},
-                      SceneCase{"tests/scenes/blast_2d.yaml", {"decomposition={type: metis, cells: 12}"}},
-                      SceneCase{"tests/scenes/blast_3d.yaml", {}},
-                      SceneCase{"tests/scenes/blast_3d.yaml", {"decomposition={type: metis, cells: 6}"}},
-                      SceneCase{"tests/scenes/walls_2d.yaml", {"time.max_steps=60"}},
-                      SceneCase{"tests/scenes/walls_2d.yaml", {"time.max_steps=60", "decomposition={type: metis, cells: 8}"}},
-                      // delta-SPH density diffusion reads the halo's densities in the Density stage
-                      SceneCase{"tests/scenes/walls_2d.yaml", {"time.max_steps=60", "physics.continuity_density.diffusion=0.1"}},
-                      // rebalancing every 5 steps at any imbalance: cuts move, results must not
-                      SceneCase{"cases/sod_cubic_spline.yaml", {"decomposition={rebalance_every: 5, imbalance: 1.0}"}},
-                      SceneCase{"tests/scenes/blast_2d.yaml",
-                                {"decomposition={type: metis, cells: 12, rebalance_every: 3, imbalance: 1.0}"}},
-                      // periodic images: a pressure jump in a periodic box (both axes)
-                      SceneCase{"tests/scenes/periodic_2d.yaml",
-                                {"initial_conditions.lattices=[{material: gas, min: [0.0, 0.0], max: [0.1, 0.1], "
-                                 "spacing: 0.01, density: 1.0, pressure: 1.0}, {material: gas, min: [0.1, 0.0], "
-                                 "max: [0.2, 0.1], spacing: 0.01, density: 0.5, pressure: 0.3, velocity: [0.3, 0.1]}]",
-                                 "time.end=0.05"}},
-                      SceneCase{"tests/scenes/periodic_2d.yaml",
-                                {"decomposition={type: metis, cells: 8}", "time.end=0.05"}},
-                      // mirror images at reflective edges
-                      SceneCase{"tests/scenes/periodic_2d.yaml",
-                                {"domain.periodic=[false, true]", "domain.reflective=[true, false]", "time.end=0.1"}},
-                      SceneCase{"cases/sod_cubic_spline.yaml", {"domain.reflective=[true]", "time.end=0.1"}},
-                      // the cavity (walls of fixed particles, moving lid, Adami wall state, shifting) and
-                      // the steady-state stop of the Poiseuille start-up (periodic edge, gravity)
-                      SceneCase{"cases/cavity_adami_morris.yaml", {"time.end=0.025"}},
-                      SceneCase{"cases/cavity_adami_strain_rate.yaml", {"time.end=0.025"}},
-                      SceneCase{"tests/scenes/poiseuille_2d.yaml", {}}));
+    ::testing::Values(
+        SceneCase{"cases/sod_gaussian.yaml", {}}, SceneCase{"cases/sod_cubic_spline.yaml", {}},
+        SceneCase{"cases/sod_mixed.yaml", {}}, SceneCase{"cases/sod_spiky.yaml", {"time.end=0.1"}},
+        // variable smoothing length and adaptive steps
+        SceneCase{"cases/sod_cubic_spline.yaml",
+                  {"smoothing_length={mode: variable, eta: 2.0}", "time.mode=adaptive", "time.dt=0"}},
+        SceneCase{"tests/scenes/blast_2d.yaml", {}},
+        SceneCase{"tests/scenes/blast_2d.yaml", {"decomposition={type: metis, cells: 12}"}},
+        SceneCase{"tests/scenes/blast_3d.yaml", {}},
+        SceneCase{"tests/scenes/blast_3d.yaml", {"decomposition={type: metis, cells: 6}"}},
+        SceneCase{"tests/scenes/walls_2d.yaml", {"time.max_steps=60"}},
+        SceneCase{"tests/scenes/walls_2d.yaml", {"time.max_steps=60", "decomposition={type: metis, cells: 8}"}},
+        // delta-SPH density diffusion reads the halo's densities in the Density stage
+        SceneCase{"tests/scenes/walls_2d.yaml", {"time.max_steps=60", "physics.continuity_density.diffusion=0.1"}},
+        // rebalancing every 5 steps at any imbalance: cuts move, results must not
+        SceneCase{"cases/sod_cubic_spline.yaml", {"decomposition={rebalance_every: 5, imbalance: 1.0}"}},
+        SceneCase{"tests/scenes/blast_2d.yaml",
+                  {"decomposition={type: metis, cells: 12, rebalance_every: 3, imbalance: 1.0}"}},
+        // periodic images: a pressure jump in a periodic box (both axes)
+        SceneCase{"tests/scenes/periodic_2d.yaml",
+                  {"initial_conditions.lattices=[{material: gas, min: [0.0, 0.0], max: [0.1, 0.1], "
+                   "spacing: 0.01, density: 1.0, pressure: 1.0}, {material: gas, min: [0.1, 0.0], "
+                   "max: [0.2, 0.1], spacing: 0.01, density: 0.5, pressure: 0.3, velocity: [0.3, 0.1]}]",
+                   "time.end=0.05"}},
+        SceneCase{"tests/scenes/periodic_2d.yaml", {"decomposition={type: metis, cells: 8}", "time.end=0.05"}},
+        // mirror images at reflective edges
+        SceneCase{"tests/scenes/periodic_2d.yaml",
+                  {"domain.periodic=[false, true]", "domain.reflective=[true, false]", "time.end=0.1"}},
+        SceneCase{"cases/sod_cubic_spline.yaml", {"domain.reflective=[true]", "time.end=0.1"}},
+        // the cavity (walls of fixed particles, moving lid, Adami wall state, shifting) and
+        // the steady-state stop of the Poiseuille start-up (periodic edge, gravity)
+        SceneCase{"cases/cavity_adami_morris.yaml", {"time.end=0.025"}},
+        SceneCase{"cases/cavity_adami_strain_rate.yaml", {"time.end=0.025"}},
+        SceneCase{"tests/scenes/poiseuille_2d.yaml", {}}));
 
 TEST(Rebalancing, MovesTheCutsTowardsEqualWork) {
   // The Sod tube's left half has four times the pairs per particle of its right half, so slabs that
@@ -140,14 +148,17 @@ TEST(Halo, HoldsEveryNeighbourOfTheOwnedParticles) {
     std::vector<double> mine;
     for (std::size_t i = 0; i < p.nOwned; ++i) {
       mine.push_back(static_cast<double>(p.id[i]));
-      mine.push_back(p.pos[i].x); mine.push_back(p.pos[i].y); mine.push_back(p.pos[i].z);
+      mine.push_back(p.pos[i].x);
+      mine.push_back(p.pos[i].y);
+      mine.push_back(p.pos[i].z);
     }
     int count = static_cast<int>(mine.size());
     std::vector<int> counts(static_cast<std::size_t>(worldSize())), displs(counts.size(), 0);
     MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
     for (std::size_t r = 1; r < counts.size(); ++r) displs[r] = displs[r - 1] + counts[r - 1];
     std::vector<double> all(static_cast<std::size_t>(displs.back() + counts.back()));
-    MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+    MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+                   MPI_COMM_WORLD);
     std::vector<std::uint64_t> ownIds(p.id.begin(), p.id.begin() + static_cast<long>(p.nOwned));
     std::sort(ownIds.begin(), ownIds.end());
     std::vector<std::uint64_t> haloIds(p.id.begin() + static_cast<long>(p.nOwned), p.id.end());
@@ -194,7 +205,8 @@ TEST(Migration, MovesEveryParticleToItsOwnerAndLosesNone) {
   const SlabDecomposition slabs(0, std::vector<double>(static_cast<std::size_t>(worldSize() - 1), 0.1));
   exchange.migrate(p, slabs);
   EXPECT_NO_THROW(exchange.checkCensus(p, before, "migration", 0));
-  for (std::size_t i = 0; i < p.nOwned; ++i) EXPECT_EQ(slabs.owner(p.pos[i]), worldRank()) << sphtest::particle(p.id[i], p.pos[i]);
+  for (std::size_t i = 0; i < p.nOwned; ++i)
+    EXPECT_EQ(slabs.owner(p.pos[i]), worldRank()) << sphtest::particle(p.id[i], p.pos[i]);
   for (std::size_t i = 0; i < p.nOwned; ++i)  // fields travel with the particle
     EXPECT_EQ(p.mass[i], 1.0 + static_cast<double>(p.id[i] % 100000ull)) << sphtest::particle(p.id[i], p.pos[i]);
 }
@@ -205,7 +217,10 @@ TEST(Migration, LostParticleIsCaughtOnEveryRank) {
   const ParticleCensus before = exchange.census(p);
   const SlabDecomposition slabs(0, std::vector<double>(static_cast<std::size_t>(worldSize() - 1), 0.0));
   exchange.migrate(p, slabs);
-  if (worldRank() == worldSize() - 1) { p.resize(p.nOwned - 1); p.nOwned = p.size(); }  // corrupt on purpose
+  if (worldRank() == worldSize() - 1) {
+    p.resize(p.nOwned - 1);
+    p.nOwned = p.size();
+  }  // corrupt on purpose
   try {
     exchange.checkCensus(p, before, "migration", 7);
     FAIL() << "the lost particle was not caught";
@@ -221,7 +236,10 @@ TEST(Migration, DuplicatedParticleIsCaught) {
   ParticleExchange exchange(MPI_COMM_WORLD);
   Particles p = scatteredParticles(200, 9u + static_cast<unsigned>(worldRank()));
   const ParticleCensus before = exchange.census(p);
-  if (worldRank() == 0) { p.appendFrom(p, 0); p.nOwned = p.size(); }
+  if (worldRank() == 0) {
+    p.appendFrom(p, 0);
+    p.nOwned = p.size();
+  }
   EXPECT_THROW(exchange.checkCensus(p, before, "halo", 3), ParticleCountError);
 }
 

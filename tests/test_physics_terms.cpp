@@ -45,8 +45,7 @@ SceneConfig waterScene(double mu) {
 }
 
 /// An n x n lattice of spacing dx at cell centres of [0, n dx]^2, velocity from `field`.
-template <class Field>
-Particles lattice(int n, double dx, double rho, Field field) {
+template <class Field> Particles lattice(int n, double dx, double rho, Field field) {
   Particles p;
   p.resize(static_cast<std::size_t>(n * n));
   p.nOwned = p.size();
@@ -84,8 +83,8 @@ TEST(BoundaryForce, MatchesTheFormulaAndIsRepulsive) {
     EXPECT_GT(a.y, 0.0) << "r = " << f << " r0";  // pushes the fluid away from the wall
     EXPECT_EQ(a.x, 0.0) << "r = " << f << " r0";
   }
-  EXPECT_EQ(norm(lj.acceleration(Vec3{r0, 0, 0})), 0.0);       // zero at r0
-  EXPECT_EQ(norm(lj.acceleration(Vec3{0, 2 * r0, 0})), 0.0);   // and beyond
+  EXPECT_EQ(norm(lj.acceleration(Vec3{r0, 0, 0})), 0.0);      // zero at r0
+  EXPECT_EQ(norm(lj.acceleration(Vec3{0, 2 * r0, 0})), 0.0);  // and beyond
 }
 
 TEST(BoundaryForce, StaysFiniteAsTheDistanceVanishes) {
@@ -105,10 +104,15 @@ TEST(BoundaryForce, ActsOnlyBetweenFluidAndBoundary) {
   Particles p;
   p.resize(3);
   p.nOwned = 3;
-  for (std::size_t k = 0; k < 3; ++k) { p.id[k] = k; p.mass[k] = 1; p.rho[k] = 1000; p.h[k] = 2.5e-5; }
-  p.pos[0] = Vec3{0, 1e-5, 0};   // fluid
-  p.pos[1] = Vec3{0, 0, 0};      // boundary, 1e-5 below
-  p.pos[2] = Vec3{0.8e-5, 0.8e-5, 0}; // fluid, 1.13e-5 (< r0) from the boundary particle
+  for (std::size_t k = 0; k < 3; ++k) {
+    p.id[k] = k;
+    p.mass[k] = 1;
+    p.rho[k] = 1000;
+    p.h[k] = 2.5e-5;
+  }
+  p.pos[0] = Vec3{0, 1e-5, 0};         // fluid
+  p.pos[1] = Vec3{0, 0, 0};            // boundary, 1e-5 below
+  p.pos[2] = Vec3{0.8e-5, 0.8e-5, 0};  // fluid, 1.13e-5 (< r0) from the boundary particle
   p.isBoundary[1] = 1;
   const NeighbourList nl = neighboursOf(p, s);
   BoundaryForce lj(0.01, 1.25e-5, 12, 4);
@@ -146,7 +150,8 @@ TEST_P(ViscosityLaplacian, QuadraticShearGivesNuTimesTheLaplacian) {
     // The strain-rate form nests two kernel sums (reach 2 x 2h = 8 dx): stay 9 dx inside.
     if (!interior(p.pos[i], 9 * dx, n * dx - 9 * dx)) continue;
     worst = std::max(worst, std::fabs(p.accel[i].x - expected) / expected);
-    EXPECT_NEAR(p.accel[i].y, 0.0, 0.01 * expected) << sphtest::particle(p.id[i], p.pos[i]);  // zero analytically; residue below the x error
+    EXPECT_NEAR(p.accel[i].y, 0.0, 0.01 * expected)
+        << sphtest::particle(p.id[i], p.pos[i]);  // zero analytically; residue below the x error
     ++checked;
   }
   EXPECT_GT(checked, 500);
@@ -230,8 +235,8 @@ TEST(ParticleShifting, UniformLatticeStaysAndACrowdedParticleIsPushedBack) {
 }
 
 /// The viscous accelerations alone (accel zeroed first) of one laminar-viscosity term on one rank.
-void viscousAccelerations(Particles& p, const NeighbourList& nl, const SceneConfig& s,
-                          LaminarViscosity::Formulation f, bool extrapolateBoundary = false) {
+void viscousAccelerations(Particles& p, const NeighbourList& nl, const SceneConfig& s, LaminarViscosity::Formulation f,
+                          bool extrapolateBoundary = false) {
   LaminarViscosity term(f, extrapolateBoundary);
   PhysicsContext ctx{p, nl, s};
   ctx.refreshHalo = [](std::vector<double>&, int) {};  // one rank, no halo

@@ -18,8 +18,16 @@ using namespace sphtest;
 
 namespace {
 
-int worldRank() { int r; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
-int worldSize() { int s; MPI_Comm_size(MPI_COMM_WORLD, &s); return s; }
+int worldRank() {
+  int r;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+int worldSize() {
+  int s;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
 
 ParamTree scene(const std::string& file, const std::vector<std::string>& overrides) {
   ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/" + file);
@@ -84,8 +92,7 @@ TEST_P(RestartEquality, RestartAtStepNReachesTheSameStateAt2N) {
   const std::string whole = sharedDirectory(MPI_COMM_WORLD, "whole");
   const std::string resumed = sharedDirectory(MPI_COMM_WORLD, "resumed");
   const GatheredParticles reference = runScene(MPI_COMM_WORLD, c.file, c.overrides, whole);
-  const GatheredParticles again =
-      runScene(MPI_COMM_WORLD, c.file, c.overrides, resumed, whole + "/snapshot_0001.h5");
+  const GatheredParticles again = runScene(MPI_COMM_WORLD, c.file, c.overrides, resumed, whole + "/snapshot_0001.h5");
   if (worldRank() == 0) {
     ASSERT_FALSE(reference.id.empty());
     EXPECT_TRUE(identical(reference, again)) << "largest difference " << largestRelativeDifference(reference, again);
@@ -108,8 +115,7 @@ INSTANTIATE_TEST_SUITE_P(
                     {"time.mode=adaptive", "time.dt=0", "smoothing_length={mode: variable, eta: 2.0}",
                      "output.every_time=0", "output.every_steps=30", "time.max_steps=60"}},
         // 2D walls: virtual particles, continuity density, strain-rate viscosity, XSPH, boundary force
-        RestartCase{"tests/scenes/walls_2d.yaml",
-                    {"output.every_steps=50", "time.max_steps=100"}}));
+        RestartCase{"tests/scenes/walls_2d.yaml", {"output.every_steps=50", "time.max_steps=100"}}));
 
 double headerValue(const SnapshotHeader& h, const std::string& name) {
   for (const auto& [key, values] : h.extraAttributes)
@@ -151,7 +157,8 @@ TEST(Restart, ChainContinuesTheNumberingAndSumsTheWallTime) {
   EXPECT_EQ(b.segments, 2);
   if (worldRank() == 0) {
     for (int k = 0; k < 3; ++k)
-      EXPECT_EQ(slurp(dir + "/snapshot_000" + std::to_string(k) + ".h5"), before[k]) << "snapshot " << k << " rewritten";
+      EXPECT_EQ(slurp(dir + "/snapshot_000" + std::to_string(k) + ".h5"), before[k])
+          << "snapshot " << k << " rewritten";
     const SnapshotContents k2 = readSnapshot(MPI_COMM_SELF, dir + "/snapshot_0002.h5");
     const SnapshotContents k3 = readSnapshot(MPI_COMM_SELF, dir + "/snapshot_0003.h5");
     const SnapshotContents k4 = readSnapshot(MPI_COMM_SELF, dir + "/snapshot_0004.h5");
@@ -177,7 +184,8 @@ TEST(Restart, ChainContinuesTheNumberingAndSumsTheWallTime) {
   EXPECT_EQ(c.segments, 2);
   if (worldRank() == 0) {
     for (int k = 0; k < 2; ++k)
-      EXPECT_EQ(slurp(dir + "/snapshot_000" + std::to_string(k) + ".h5"), before[k]) << "snapshot " << k << " rewritten";
+      EXPECT_EQ(slurp(dir + "/snapshot_000" + std::to_string(k) + ".h5"), before[k])
+          << "snapshot " << k << " rewritten";
     EXPECT_EQ(readSnapshot(MPI_COMM_SELF, dir + "/snapshot_0002.h5").header.step, 40);
   }
 }
@@ -279,8 +287,8 @@ TEST(Process, KilledWhileWritingLosesNothingAndResumes) {
   EXPECT_TRUE(fs::exists(killed / "snapshot_0002.h5.tmp"));  // the unfinished file keeps its temporary name
   EXPECT_NO_THROW(readSnapshot(MPI_COMM_SELF, killed / "snapshot_0000.h5"));
   EXPECT_NO_THROW(readSnapshot(MPI_COMM_SELF, killed / "snapshot_0001.h5"));
-  const Result resumed = runSph(quote(kSod) + " --output " + quote(killed.path.string()) + every +
-                                " --restart " + quote(killed.path.string()));
+  const Result resumed = runSph(quote(kSod) + " --output " + quote(killed.path.string()) + every + " --restart " +
+                                quote(killed.path.string()));
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_NE(resumed.out.find("restart from"), std::string::npos);
   const SnapshotContents a = readSnapshot(MPI_COMM_SELF, whole / "snapshot_0004.h5");
@@ -294,8 +302,8 @@ TEST(Process, WallClockLimitWritesACheckpointAndExits75) {
   if (worldRank() != 0) return;
   TempDir out;
   // A long run (a 1e-6 s step: 200000 steps) stopped after 1 s of wall time, then resumed briefly.
-  const std::string args = quote(kSod) + " --output " + quote(out.path.string()) +
-                           " --set time.dt=1e-6 --set output.every_time=0 --quiet";
+  const std::string args =
+      quote(kSod) + " --output " + quote(out.path.string()) + " --set time.dt=1e-6 --set output.every_time=0 --quiet";
   const Result r = runSph(args + " --wall-time 1");
   ASSERT_EQ(r.status, 75) << r.err;
   EXPECT_NE(r.out.find("continue with --restart"), std::string::npos) << r.out;
@@ -311,11 +319,13 @@ TEST(Process, WallClockLimitWritesACheckpointAndExits75) {
 TEST(Process, SigtermWritesACheckpointAndExits75) {
   if (worldRank() != 0) return;
   TempDir out;
-  const std::string args = quote(kSod) + " --output " + quote(out.path.string()) +
-                           " --set time.dt=1e-6 --set output.every_time=0 --quiet";
+  const std::string args =
+      quote(kSod) + " --output " + quote(out.path.string()) + " --set time.dt=1e-6 --set output.every_time=0 --quiet";
   // Start in the background, send SIGTERM after 2 s (as Slurm does before the limit), record the status.
-  const std::string script = quote(SPH_BINARY) + " " + args + " >/dev/null 2>&1 & pid=$!; sleep 2; kill -TERM $pid; "
-                             "wait $pid; echo $? > " + quote((out / "status").c_str());
+  const std::string script = quote(SPH_BINARY) + " " + args +
+                             " >/dev/null 2>&1 & pid=$!; sleep 2; kill -TERM $pid; "
+                             "wait $pid; echo $? > " +
+                             quote((out / "status").c_str());
   std::string env = "env -i";
   for (const char* name : {"PATH", "HOME", "LD_LIBRARY_PATH", "ASAN_OPTIONS", "UBSAN_OPTIONS", "LSAN_OPTIONS"})
     if (const char* v = std::getenv(name)) env += std::string(" ") + name + "=" + quote(v);

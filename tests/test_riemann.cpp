@@ -44,9 +44,7 @@ void expectStar(const StarCase& c, const ExactRiemannSolver& s) {
 const GasState kSodL{1.0, 0.0, 1.0}, kSodR{0.25, 0.0, 0.1795};
 
 using Cons = std::array<double, 3>;  // mass, momentum, total energy densities
-Cons conserved(const GasState& w, double g) {
-  return {w.rho, w.rho * w.u, w.p / (g - 1.0) + 0.5 * w.rho * w.u * w.u};
-}
+Cons conserved(const GasState& w, double g) { return {w.rho, w.rho * w.u, w.p / (g - 1.0) + 0.5 * w.rho * w.u * w.u}; }
 Cons flux(const GasState& w, double g) {
   const Cons q = conserved(w, g);
   return {w.rho * w.u, w.rho * w.u * w.u + w.p, w.u * (q[2] + w.p)};
@@ -58,10 +56,9 @@ Cons flux(const GasState& w, double g) {
 Cons integrate(const ExactRiemannSolver& s, double a, double b, double t) {
   const auto w = s.waves(t);
   const std::vector<double> cuts{a, w.leftHead, w.leftTail, w.contact, w.rightTail, w.rightHead, b};
-  static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
-                               0.9061798459386640};
-  static const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
-                               0.4786286704993665, 0.2369268850561891};
+  static const double xg[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831, 0.9061798459386640};
+  static const double wg[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
+                               0.2369268850561891};
   Cons total{0.0, 0.0, 0.0};
   for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
     const int nSub = 64;
@@ -160,7 +157,10 @@ TEST(ExactRiemann, SampledRegionsAndFarStates) {
 // d/dt of the integral of U over a box that contains all waves equals F(U_L) - F(U_R); with
 // u = 0 on both far sides (Sod) mass and energy are conserved and momentum grows as (pL - pR) t.
 TEST(ExactRiemann, ConservationOfSampledSolution) {
-  struct Case { GasState l, r; double g; };
+  struct Case {
+    GasState l, r;
+    double g;
+  };
   std::vector<Case> cases{{kSodL, kSodR, 1.4}, {kSodL, kSodR, 5.0 / 3.0}, {kSodL, kSodR, 1.3}};
   for (const auto& c : kToro) cases.push_back({c.left, c.right, 1.4});
   const double a = -2.0, b = 2.0, x0 = 0.1;
@@ -178,7 +178,8 @@ TEST(ExactRiemann, ConservationOfSampledSolution) {
       const double initial = (x0 - a) * uL[m] + (b - x0) * uR[m];
       const double expected = initial + t * (fL[m] - fR[m]);
       const double scale = (b - a) * std::max(std::abs(uL[m]), std::abs(uR[m])) + 1.0;
-      EXPECT_NEAR(got[m], expected, 1e-12 * scale) << "case " << (&c - cases.data()) << ", component " << m << " gamma " << c.g;
+      EXPECT_NEAR(got[m], expected, 1e-12 * scale)
+          << "case " << (&c - cases.data()) << ", component " << m << " gamma " << c.g;
     }
   }
   // Sod: the zero-flux statements directly.
@@ -244,8 +245,8 @@ TEST(SodL1Errors, KnownPerturbation) {
     const double sign = (i % 2 == 0) ? 1.0 : -1.0;
     if (ps.x[i] > -0.4 && ps.x[i] < 0.4) meanRho += ps.rho[i], meanE += ps.e[i], ++inWindow;
     ps.rho[i] *= 1.0 + 0.01 * sign;
-    ps.m[i] = ps.rho[i] * dx;                 // so V_i = dx: the norm becomes a plain mean
-    ps.u[i] += sign > 0 ? 0.02 : -0.04;       // mean |du| = 0.03
+    ps.m[i] = ps.rho[i] * dx;            // so V_i = dx: the norm becomes a plain mean
+    ps.u[i] += sign > 0 ? 0.02 : -0.04;  // mean |du| = 0.03
     ps.p[i] -= 0.005;
     ps.e[i] *= 1.0 - 0.1 * sign;
     if (!(ps.x[i] > -0.4 && ps.x[i] < 0.4)) ps.u[i] += 1e6;  // outside: ignored

@@ -4,9 +4,8 @@
 // the valid scenes in cases/ (each must parse and construct).
 #include <gtest/gtest.h>
 #include <mpi.h>
-#include <yaml-cpp/yaml.h>
-
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
@@ -32,7 +31,6 @@ unsigned long long globalCount(const sph::Simulation& sim) {
   MPI_Allreduce(&mine, &all, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
   return all;
 }
-
 
 /// The tiny Sod scene every corpus file varies (160 particles, four steps).
 const char* kTinyScene = R"(scene: tiny_sod
@@ -130,10 +128,11 @@ TEST_P(BadScene, IsRefusedWithAClearMessage) {
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_TRUE(refused) << path << ": the scene was accepted, expected an error containing '" << expect << "'";
-  EXPECT_NE(message.find(expect), std::string::npos)
-      << path << ": the message does not contain '" << expect << "':\n" << message;
+  EXPECT_NE(message.find(expect), std::string::npos) << path << ": the message does not contain '" << expect << "':\n"
+                                                     << message;
   EXPECT_NE(message.find(fs::path(path).filename().string()), std::string::npos)
-      << path << ": the message does not name the scene file:\n" << message;
+      << path << ": the message does not name the scene file:\n"
+      << message;
   EXPECT_LT(seconds, 10.0) << path << ": refusing the scene took " << seconds << " s";
 }
 
@@ -192,8 +191,9 @@ TEST(ParamsOverride, ValueParsedAsYamlListAndMap) {
   ParamTree tree = ParamTree::fromString(kTinyScene, "tiny.yaml");
   tree.applyOverride("analysis.riemann.window=[-0.2, 0.25]");
   tree.applyOverride("kernel={density: cubic_spline, gradient: quartic}");
-  tree.applyOverride("initial_conditions.lattices.1={material: gas, min: [0.0], max: [0.6], spacing: 0.0075,"
-                     " density: 0.25, pressure: 0.1795}");
+  tree.applyOverride(
+      "initial_conditions.lattices.1={material: gas, min: [0.0], max: [0.6], spacing: 0.0075,"
+      " density: 0.25, pressure: 0.1795}");
   const auto root = tree.root();
   EXPECT_TRUE(root.isMap("kernel"));
   EXPECT_EQ(root.child("kernel").get<std::string>("gradient"), "quartic");
@@ -306,16 +306,16 @@ TEST(ParamsUsed, RecordHoldsDefaultsTheFileOmitted) {
   tree.applyOverride("time.end=0.02");
   sph::Simulation sim(MPI_COMM_WORLD, tree, kNoOutput);
   const YAML::Node used = YAML::Load(tree.usedAsYaml());
-  EXPECT_DOUBLE_EQ(used["time"]["end"].as<double>(), 0.02);          // the override
-  EXPECT_DOUBLE_EQ(used["time"]["dt"].as<double>(), 0.0025);         // from the file
-  EXPECT_DOUBLE_EQ(used["time"]["courant"].as<double>(), 0.3);       // defaults
+  EXPECT_DOUBLE_EQ(used["time"]["end"].as<double>(), 0.02);     // the override
+  EXPECT_DOUBLE_EQ(used["time"]["dt"].as<double>(), 0.0025);    // from the file
+  EXPECT_DOUBLE_EQ(used["time"]["courant"].as<double>(), 0.3);  // defaults
   EXPECT_EQ(used["time"]["max_steps"].as<long>(), 100000000L);
   EXPECT_TRUE(used["output"]["initial"].as<bool>());
   const YAML::Node lattice = used["initial_conditions"]["lattices"][0];
   ASSERT_TRUE(lattice.IsMap());
   ASSERT_TRUE(lattice["velocity"].IsSequence());
   EXPECT_DOUBLE_EQ(lattice["velocity"][0].as<double>(), 0.0);
-  EXPECT_DOUBLE_EQ(lattice["mass"].as<double>(), 1.0 * 0.0075);      // density * spacing
+  EXPECT_DOUBLE_EQ(lattice["mass"].as<double>(), 1.0 * 0.0075);  // density * spacing
   EXPECT_FALSE(lattice["include_max"].as<bool>());
   EXPECT_TRUE(used["initial_conditions"]["lattices"][1]["include_max"].as<bool>());
 }
@@ -428,7 +428,8 @@ TEST(ParamsDidYouMean, UnknownKeyOfAListEntryIsComparedWithTheKeysOfEveryEntry) 
     tree.checkAllUsed();
     FAIL() << "the unknown key items.1.sped was not reported";
   } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("items.1.sped (line 3): did you mean 'speed'?"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("items.1.sped (line 3): did you mean 'speed'?"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -461,7 +462,8 @@ TEST(ParamsDidYouMean, MisspeltRequiredKeyOfASceneNamesTheTypo) {
 TEST(ParamsDidYouMean, ChoicesAndKernelAndTermNames) {
   ParamTree tree = ParamTree::fromString("mode: adaptve\n", "c.yaml");
   const std::string msg = getterError([&] { tree.root().choice("mode", {"fixed", "adaptive"}); });
-  EXPECT_NE(msg.find("must be one of fixed, adaptive; got 'adaptve'; did you mean 'adaptive'?"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("must be one of fixed, adaptive; got 'adaptve'; did you mean 'adaptive'?"), std::string::npos)
+      << msg;
 
   ParamTree kernel = ParamTree::fromFile(badScenesDir() + "/misspelt_kernel.yaml");
   const std::string k = constructError(kernel);
@@ -486,7 +488,8 @@ TEST(ParamsSetArgument, UnknownKeyOfASetArgumentNamesTheArgumentNotTheFile) {
   typo.applyOverride("time.courrant=0.25");
   const std::string t = constructError(typo);
   EXPECT_NE(t.find("time.courrant (from the argument --set time.courrant=0.25): did you mean 'courant'?"),
-            std::string::npos) << t;
+            std::string::npos)
+      << t;
 
   ParamTree bad = ParamTree::fromString(kTinyScene, "tiny.yaml");
   bad.applyOverride("time.dt=abc");

@@ -27,8 +27,16 @@ using namespace sph;
 
 namespace {
 
-int commRank() { int r = 0; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
-int commSize() { int s = 1; MPI_Comm_size(MPI_COMM_WORLD, &s); return s; }
+int commRank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+int commSize() {
+  int s = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
 
 /// A fresh directory under /tmp made by rank 0 and shared with every rank; removed afterwards.
 class SnapshotTest : public ::testing::Test {
@@ -90,7 +98,8 @@ void expectSet(const Particles& got, int set, const std::function<std::size_t(in
   for (int r = 0; r < commSize(); ++r) {
     for (std::size_t i = 0; i < count(r); ++i, ++k) {
       fillParticle(want, 0, first(r) + i, set);
-      ASSERT_EQ(got.id[k], want.id[0]) << "position " << k << ", expected " << sphtest::particle(want.id[0], want.pos[0]);
+      ASSERT_EQ(got.id[k], want.id[0]) << "position " << k << ", expected "
+                                       << sphtest::particle(want.id[0], want.pos[0]);
       EXPECT_EQ(got.pos[k], want.pos[0]) << sphtest::particle(want.id[0], want.pos[0]);
       EXPECT_EQ(got.vel[k], want.vel[0]) << sphtest::particle(want.id[0], want.pos[0]);
       EXPECT_EQ(got.mass[k], want.mass[0]) << sphtest::particle(want.id[0], want.pos[0]);
@@ -133,7 +142,9 @@ std::string rawStringAttr(const std::string& file, const char* obj, const char* 
   hid_t t = H5Aget_type(a);
   std::string buf(H5Tget_size(t), '\0');
   H5Aread(a, t, &buf[0]);
-  H5Tclose(t); H5Aclose(a); H5Fclose(f);
+  H5Tclose(t);
+  H5Aclose(a);
+  H5Fclose(f);
   return buf.substr(0, buf.find('\0'));
 }
 
@@ -144,8 +155,7 @@ bool rawExists(const std::string& file, const char* link) {
   return e;
 }
 
-void expectThrowsNaming(const std::function<void()>& f, const std::string& path,
-                        const std::string& also = "") {
+void expectThrowsNaming(const std::function<void()>& f, const std::string& path, const std::string& also = "") {
   try {
     f();
     ADD_FAILURE() << "no exception for " << path;
@@ -217,8 +227,7 @@ TEST_F(SnapshotTest, RoundTripFluidAndBoundaryOverRanks) {
   for (int q = 0; q < commSize(); ++q) nf += fluidCount(q);
   EXPECT_NE(x.find("NumberOfElements=\"" + std::to_string(nf) + "\""), std::string::npos);
   EXPECT_EQ(std::count(x.begin(), x.end(), '<'), std::count(x.begin(), x.end(), '>'));
-  for (const auto& e : fs::directory_iterator(dir))
-    EXPECT_NE(e.path().extension(), ".tmp") << e.path();
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
 
   // Overwriting an existing snapshot works.
   writeSnapshot(MPI_COMM_WORLD, path, h, fluid, &boundary);
@@ -290,7 +299,9 @@ TEST_F(SnapshotTest, MissingDatasetAndWrongShapeAreReported) {
     hid_t sp = H5Screate_simple(1, &n, nullptr);
     hid_t d = H5Dcreate2(f, "/PartType0/Masses", H5T_IEEE_F64LE, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
-    H5Dclose(d); H5Sclose(sp); H5Fclose(f);
+    H5Dclose(d);
+    H5Sclose(sp);
+    H5Fclose(f);
   }
   MPI_Barrier(MPI_COMM_WORLD);
   expectThrowsNaming([&] { readSnapshot(MPI_COMM_WORLD, path); }, path, "wrong shape");

@@ -4,8 +4,8 @@
 // SolverDimension), /Units with the cgs factors, the Policy/Cosmology/Parameters/HydroScheme/
 // SubgridScheme/Code groups, SWIFT's per-dataset unit attributes from each field's quantity,
 // Coordinates inside [0, BoxSize) while readSnapshot returns the solver's positions bit for bit, an
-// integer RestartSnapshotIndex; a file in the older layout still read; the unit system (known names, cgs factors, simplified strings); and
-// a scene with an unknown unit refused (exit 2, key and known names in the message).
+// integer RestartSnapshotIndex; a file in the older layout still read; the unit system (known names, cgs factors,
+// simplified strings); and a scene with an unknown unit refused (exit 2, key and known names in the message).
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <mpi.h>
@@ -25,8 +25,16 @@ using namespace sph;
 
 namespace {
 
-int commRank() { int r = 0; MPI_Comm_rank(MPI_COMM_WORLD, &r); return r; }
-int commSize() { int s = 1; MPI_Comm_size(MPI_COMM_WORLD, &s); return s; }
+int commRank() {
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+int commSize() {
+  int s = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
 
 std::vector<double> rawNumbers(const std::string& file, const char* obj, const char* name, bool* isInteger = nullptr) {
   hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
@@ -38,7 +46,9 @@ std::vector<double> rawNumbers(const std::string& file, const char* obj, const c
     out.resize(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
     if (!out.empty()) H5Aread(a, H5T_NATIVE_DOUBLE, out.data());
     if (H5Sget_simple_extent_type(s) == H5S_SCALAR) out.insert(out.begin(), NAN);  // marks a scalar
-    H5Tclose(t); H5Sclose(s); H5Aclose(a);
+    H5Tclose(t);
+    H5Sclose(s);
+    H5Aclose(a);
   }
   if (f >= 0) H5Fclose(f);
   return out;
@@ -52,7 +62,8 @@ std::string rawString(const std::string& file, const char* obj, const char* name
     hid_t t = H5Aget_type(a);
     buf.assign(H5Tget_size(t), '\0');
     H5Aread(a, t, &buf[0]);
-    H5Tclose(t); H5Aclose(a);
+    H5Tclose(t);
+    H5Aclose(a);
   }
   H5Fclose(f);
   return buf.substr(0, buf.find('\0'));
@@ -64,7 +75,9 @@ std::vector<double> rawDataset(const std::string& file, const char* path) {
   hid_t s = H5Dget_space(d);
   std::vector<double> out(static_cast<std::size_t>(H5Sget_simple_extent_npoints(s)));
   H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
-  H5Sclose(s); H5Dclose(d); H5Fclose(f);
+  H5Sclose(s);
+  H5Dclose(d);
+  H5Fclose(f);
   return out;
 }
 
@@ -199,7 +212,8 @@ TEST_F(SnapshotFormat, SwiftHeaderUnitsAndShiftedCoordinates) {
     bool integer = false;
     EXPECT_EQ(rawNumbers(path, "/Header", "RestartSnapshotIndex", &integer), arrayOf({7.0}));
     EXPECT_TRUE(integer) << "RestartSnapshotIndex must be an integer attribute";
-    const std::vector<double> box = rawNumbers(path, "/Header", "BoxSize"), off = rawNumbers(path, "/Header", "CoordinateOffset");
+    const std::vector<double> box = rawNumbers(path, "/Header", "BoxSize"),
+                              off = rawNumbers(path, "/Header", "CoordinateOffset");
     ASSERT_EQ(box.size(), 3u);
     ASSERT_EQ(off.size(), 3u);
     EXPECT_DOUBLE_EQ(box[0], 0.6);  // the fluid lies inside the domain along x
@@ -373,8 +387,8 @@ TEST(SceneUnits, UnknownUnitRefused) {
   if (commRank() != 0) return;
   const std::string scene = std::string(SPH_SOURCE_DIR) + "/tests/scenes/blast_2d.yaml";
   sphtest::TempDir out;
-  const sphtest::Result r =
-      sphtest::runSph(sphtest::quote(scene) + " --quiet --output " + sphtest::quote(out / "o") + " --set units.time=banana");
+  const sphtest::Result r = sphtest::runSph(sphtest::quote(scene) + " --quiet --output " + sphtest::quote(out / "o") +
+                                            " --set units.time=banana");
   EXPECT_EQ(r.status, 2) << r.out << r.err;
   const std::string m = r.out + r.err;
   EXPECT_NE(m.find("units.time"), std::string::npos) << m;

@@ -17,9 +17,7 @@ namespace {
 constexpr double kWidth = 1.0, kNu = 1.0, kG = 1.0;
 constexpr double kUmax = kG * kWidth * kWidth / (8.0 * kNu);  // 0.125 m/s
 
-ParamTree poiseuille() {
-  return ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/tests/scenes/poiseuille_2d.yaml");
-}
+ParamTree poiseuille() { return ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/tests/scenes/poiseuille_2d.yaml"); }
 
 TEST(SteadyState, StopsAtTheExactPoiseuilleProfile) {
   ParamTree t = poiseuille();

@@ -35,7 +35,8 @@ struct RunOptions {
   bool writeOutput = true;      ///< snapshots, used parameters and error files
   bool quiet = false;           ///< no progress lines
   std::string restartFrom{};    ///< a snapshot file, or a directory (its newest complete snapshot)
-  double wallClockLimit = 0.0;  ///< seconds of wall time after which a checkpoint is written and the run stops (0: none)
+  double wallClockLimit =
+      0.0;  ///< seconds of wall time after which a checkpoint is written and the run stops (0: none)
 };
 
 /// Set by the signal handlers of the program (SIGTERM, SIGUSR1): the run checkpoints and stops.
@@ -54,12 +55,12 @@ struct RunSummary {
   int segments = 1;               ///< invocations of the chain so far, this one included (1: no restart)
   double exchangeSeconds = 0.0;
   std::uint64_t particles = 0;
-  std::uint64_t pairs = 0;  ///< neighbour pairs summed over steps and ranks
+  std::uint64_t pairs = 0;     ///< neighbour pairs summed over steps and ranks
   double peakMemoryMiB = 0.0;  ///< largest resident set over the ranks
   std::string lastLimit;
-  double smallestLimit = 0.0;      ///< smallest stability limit met over the run
+  double smallestLimit = 0.0;  ///< smallest stability limit met over the run
   std::string smallestLimitName;
-  bool interrupted = false;     ///< stopped by a signal or the wall-clock limit after writing a checkpoint
+  bool interrupted = false;    ///< stopped by a signal or the wall-clock limit after writing a checkpoint
   bool steadyReached = false;  ///< stopped because the velocity field stopped changing
   double steadyChange = 0.0;   ///< relative change of the velocity field over the last window
   bool hasErrors = false;
@@ -156,9 +157,9 @@ class Simulation {
   /// A progress line on rank 0: step, time with the % of the end time done, step size and limit,
   /// throughput and the ETA (from the simulated-time rate of this invocation so far).
   void printProgress(double wallStart, long firstStep);
-  double runStartTime_ = 0.0;     ///< simulated time at the start of this invocation (for the ETA)
-  double lastProgressWall_ = 0.0; ///< MPI_Wtime of the last progress line (rank 0)
-  bool progressDue_ = false;      ///< time.progress_seconds passed: decided by rank 0, shared in the stop vote
+  double runStartTime_ = 0.0;      ///< simulated time at the start of this invocation (for the ETA)
+  double lastProgressWall_ = 0.0;  ///< MPI_Wtime of the last progress line (rank 0)
+  bool progressDue_ = false;       ///< time.progress_seconds passed: decided by rank 0, shared in the stop vote
   // The run loop (RunLoop.cpp), in the order a run calls them.
   void openOutputs();
   void printStart() const;

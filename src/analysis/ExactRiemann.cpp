@@ -57,21 +57,20 @@ double initialGuess(const GasState& L, const GasState& R, double cL, double cR, 
 
 ExactRiemannSolver::ExactRiemannSolver(GasState left, GasState right, double gamma, double x0)
     : left_(left), right_(right), gamma_(gamma), x0_(x0) {
-  if (!positiveFinite(left.rho) || !positiveFinite(left.p) || !positiveFinite(right.rho) ||
-      !positiveFinite(right.p))
+  if (!positiveFinite(left.rho) || !positiveFinite(left.p) || !positiveFinite(right.rho) || !positiveFinite(right.p))
     throw std::invalid_argument("ExactRiemannSolver: densities and pressures must be positive");
   if (!std::isfinite(left.u) || !std::isfinite(right.u) || !std::isfinite(x0))
     throw std::invalid_argument("ExactRiemannSolver: velocities and x0 must be finite");
-  if (!std::isfinite(gamma) || gamma <= 1.0)
-    throw std::invalid_argument("ExactRiemannSolver: gamma must be > 1");
+  if (!std::isfinite(gamma) || gamma <= 1.0) throw std::invalid_argument("ExactRiemannSolver: gamma must be > 1");
   const double g = gamma;
   cL_ = std::sqrt(g * left.p / left.rho);
   cR_ = std::sqrt(g * right.p / right.rho);
   const double du = right.u - left.u;
   // Pressure positivity condition: otherwise the two rarefactions generate vacuum.
   if (2.0 * (cL_ + cR_) / (g - 1.0) <= du)
-    throw std::invalid_argument("ExactRiemannSolver: the initial data generate vacuum "
-                                "(pressure positivity condition violated)");
+    throw std::invalid_argument(
+        "ExactRiemannSolver: the initial data generate vacuum "
+        "(pressure positivity condition violated)");
 
   const SideFunction fl{left.rho, left.p, cL_, g}, fr{right.rho, right.p, cR_, g};
   auto pressureFunction = [&](double pp, double& f, double& df) {
@@ -129,8 +128,7 @@ ExactRiemannSolver::Waves ExactRiemannSolver::speeds() const {
   Waves w{};
   w.contact = uStar_;
   if (pStar_ > left_.p) {
-    const double s = left_.u - cL_ * std::sqrt((g + 1.0) / (2.0 * g) * pStar_ / left_.p +
-                                               (g - 1.0) / (2.0 * g));
+    const double s = left_.u - cL_ * std::sqrt((g + 1.0) / (2.0 * g) * pStar_ / left_.p + (g - 1.0) / (2.0 * g));
     w.leftHead = w.leftTail = s;
   } else {
     const double cStar = cL_ * std::pow(pStar_ / left_.p, 0.5 * (g - 1.0) / g);
@@ -138,8 +136,7 @@ ExactRiemannSolver::Waves ExactRiemannSolver::speeds() const {
     w.leftTail = uStar_ - cStar;
   }
   if (pStar_ > right_.p) {
-    const double s = right_.u + cR_ * std::sqrt((g + 1.0) / (2.0 * g) * pStar_ / right_.p +
-                                                (g - 1.0) / (2.0 * g));
+    const double s = right_.u + cR_ * std::sqrt((g + 1.0) / (2.0 * g) * pStar_ / right_.p + (g - 1.0) / (2.0 * g));
     w.rightHead = w.rightTail = s;
   } else {
     const double cStar = cR_ * std::pow(pStar_ / right_.p, 0.5 * (g - 1.0) / g);
@@ -181,9 +178,8 @@ RiemannSample ExactRiemannSolver::sample(double x, double t) const {
   return {rho, u, p, p / ((g - 1.0) * rho)};
 }
 
-L1Errors sodL1Errors(const std::vector<double>& x, const std::vector<double>& mass,
-                     const std::vector<double>& rho, const std::vector<double>& u,
-                     const std::vector<double>& p, const std::vector<double>& e,
+L1Errors sodL1Errors(const std::vector<double>& x, const std::vector<double>& mass, const std::vector<double>& rho,
+                     const std::vector<double>& u, const std::vector<double>& p, const std::vector<double>& e,
                      const ExactRiemannSolver& exact, double t, double xmin, double xmax) {
   const std::size_t n = x.size();
   if (mass.size() != n || rho.size() != n || u.size() != n || p.size() != n || e.size() != n)
@@ -204,8 +200,7 @@ L1Errors sodL1Errors(const std::vector<double>& x, const std::vector<double>& ma
     volume += v;
     ++err.particles;
   }
-  if (err.particles == 0)
-    throw std::invalid_argument("sodL1Errors: no particle in the window (xmin, xmax)");
+  if (err.particles == 0) throw std::invalid_argument("sodL1Errors: no particle in the window (xmin, xmax)");
   err.density /= volume;
   err.velocity /= volume;
   err.pressure /= volume;

@@ -9,8 +9,8 @@
 namespace sph {
 namespace {
 
-FieldSpec spec(const char* name, ValueType type, int components, Quantity quantity, HaloGroup halo,
-               const char* dataset, bool restart, ImageRule image = ImageRule::Scalar, bool reversed = false) {
+FieldSpec spec(const char* name, ValueType type, int components, Quantity quantity, HaloGroup halo, const char* dataset,
+               bool restart, ImageRule image = ImageRule::Scalar, bool reversed = false) {
   FieldSpec s;
   s.name = name;
   s.type = type;
@@ -33,35 +33,36 @@ using H = HaloGroup;
 /// the drift correction are written because a restart needs them to continue bit for bit. A
 /// namespace-scope table (no guard on each lookup: fieldSpec is called once per field per loop).
 const std::array<FieldSpec, kFieldCount> kCoreSpecs = {
-      spec("id", V::U64, 1, Q::Dimensionless, H::Kinematics, "ParticleIDs", true),
-      spec("position", V::F64, 3, Q::Length, H::Kinematics, "Coordinates", true, ImageRule::Position),
-      spec("velocity", V::F64, 3, Q::Velocity, H::Kinematics, "Velocities", true, ImageRule::Vector, true),
-      spec("predicted velocity", V::F64, 3, Q::Velocity, H::Kinematics, "", false, ImageRule::Vector, true),
-      spec("mass", V::F64, 1, Q::Mass, H::Kinematics, "Masses", true),
-      spec("smoothing length", V::F64, 1, Q::Length, H::Kinematics, "SmoothingLengths", true),
-      spec("internal energy", V::F64, 1, Q::SpecificEnergy, H::Kinematics, "InternalEnergies", true),
-      spec("predicted internal energy", V::F64, 1, Q::SpecificEnergy, H::Kinematics, "", false),
-      spec("material", V::I32, 1, Q::Dimensionless, H::Kinematics, "MaterialIDs", true),
-      spec("boundary flag", V::U8, 1, Q::Dimensionless, H::Kinematics, "", false),
-      spec("density", V::F64, 1, Q::Density, H::Thermo, "Densities", true),
-      spec("pressure", V::F64, 1, Q::Pressure, H::Thermo, "Pressures", true),
-      spec("sound speed", V::F64, 1, Q::Velocity, H::Thermo, "", false),
-      spec("acceleration", V::F64, 3, Q::Acceleration, H::None, "Accelerations", true),
-      spec("internal energy rate", V::F64, 1, Q::SpecificEnergyRate, H::None, "InternalEnergyRates", true),
-      spec("density rate", V::F64, 1, Q::DensityRate, H::None, "DensityRates", true),
-      spec("half-step density", V::F64, 1, Q::Density, H::None, "", false),
-      spec("drift correction", V::F64, 3, Q::Velocity, H::None, "XsphVelocities", true),
+    spec("id", V::U64, 1, Q::Dimensionless, H::Kinematics, "ParticleIDs", true),
+    spec("position", V::F64, 3, Q::Length, H::Kinematics, "Coordinates", true, ImageRule::Position),
+    spec("velocity", V::F64, 3, Q::Velocity, H::Kinematics, "Velocities", true, ImageRule::Vector, true),
+    spec("predicted velocity", V::F64, 3, Q::Velocity, H::Kinematics, "", false, ImageRule::Vector, true),
+    spec("mass", V::F64, 1, Q::Mass, H::Kinematics, "Masses", true),
+    spec("smoothing length", V::F64, 1, Q::Length, H::Kinematics, "SmoothingLengths", true),
+    spec("internal energy", V::F64, 1, Q::SpecificEnergy, H::Kinematics, "InternalEnergies", true),
+    spec("predicted internal energy", V::F64, 1, Q::SpecificEnergy, H::Kinematics, "", false),
+    spec("material", V::I32, 1, Q::Dimensionless, H::Kinematics, "MaterialIDs", true),
+    spec("boundary flag", V::U8, 1, Q::Dimensionless, H::Kinematics, "", false),
+    spec("density", V::F64, 1, Q::Density, H::Thermo, "Densities", true),
+    spec("pressure", V::F64, 1, Q::Pressure, H::Thermo, "Pressures", true),
+    spec("sound speed", V::F64, 1, Q::Velocity, H::Thermo, "", false),
+    spec("acceleration", V::F64, 3, Q::Acceleration, H::None, "Accelerations", true),
+    spec("internal energy rate", V::F64, 1, Q::SpecificEnergyRate, H::None, "InternalEnergyRates", true),
+    spec("density rate", V::F64, 1, Q::DensityRate, H::None, "DensityRates", true),
+    spec("half-step density", V::F64, 1, Q::Density, H::None, "", false),
+    spec("drift correction", V::F64, 3, Q::Velocity, H::None, "XsphVelocities", true),
 };
 
 /// Fields every run holds: what the neighbour search, the kick-drift-kick step, the equation of
 /// state's outputs and the snapshots always need.
-constexpr Field kCoreAlways[] = {Field::Id, Field::Position, Field::Velocity, Field::PredictedVelocity,
-                                 Field::Mass, Field::SmoothingLength, Field::Material, Field::Boundary,
-                                 Field::Density, Field::Pressure, Field::SoundSpeed, Field::Acceleration};
+constexpr Field kCoreAlways[] = {Field::Id,      Field::Position,        Field::Velocity,   Field::PredictedVelocity,
+                                 Field::Mass,    Field::SmoothingLength, Field::Material,   Field::Boundary,
+                                 Field::Density, Field::Pressure,        Field::SoundSpeed, Field::Acceleration};
 
 std::size_t bytesOf(ValueType t) {
   switch (t) {
-    case ValueType::U64: case ValueType::F64: return 8;
+    case ValueType::U64:
+    case ValueType::F64: return 8;
     case ValueType::I32: return 4;
     case ValueType::U8: return 1;
   }
@@ -118,8 +119,7 @@ void StateDeclaration::defines(Field field) {
   uses(field);
   std::string& owner = definedBy_[static_cast<std::size_t>(field)];
   if (!owner.empty() && owner != term_)
-    throw std::invalid_argument("choose one of " + owner + " and " + term_ + ": both set the " +
-                                fieldSpec(field).name);
+    throw std::invalid_argument("choose one of " + owner + " and " + term_ + ": both set the " + fieldSpec(field).name);
   owner = term_;
 }
 
@@ -142,7 +142,8 @@ void StateDeclaration::driftsWith(Field field) {
 int StateDeclaration::addField(FieldSpec s) {
   if (s.components != 1 && s.components != 3)
     throw std::logic_error("field '" + s.name + "' must have 1 or 3 components");
-  if (s.restart && s.dataset.empty()) throw std::logic_error("field '" + s.name + "' is needed for a restart but has no dataset");
+  if (s.restart && s.dataset.empty())
+    throw std::logic_error("field '" + s.name + "' is needed for a restart but has no dataset");
   const int existing = layout_.extraIndex(s.name);
   if (existing >= 0) return existing;  // shared by two terms
   s.type = ValueType::F64;

@@ -8,8 +8,7 @@ namespace sph {
 namespace {
 
 /// Elements of a column per particle: one Vec3 or scalar for core fields, `components` doubles for extras.
-template <class T>
-std::size_t elementsPerParticle(const FieldSpec& spec) {
+template <class T> std::size_t elementsPerParticle(const FieldSpec& spec) {
   return std::is_same_v<T, Vec3> ? 1 : static_cast<std::size_t>(spec.components);
 }
 

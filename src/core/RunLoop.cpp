@@ -59,22 +59,24 @@ void Simulation::openOutputs() {
   if (rank_ == 0) {
     std::error_code ec;
     std::filesystem::create_directories(scene_.output.directory, ec);
-    if (ec) { ok = 0; error = "cannot create output directory '" + scene_.output.directory + "': " + ec.message(); }
+    if (ec) {
+      ok = 0;
+      error = "cannot create output directory '" + scene_.output.directory + "': " + ec.message();
+    }
   }
   MPI_Bcast(&ok, 1, MPI_INT, 0, comm_);
   if (!ok) throw CollectiveError(rank_ == 0 ? error : "rank 0 could not create the output directory");
-  writeTextFile("used_parameters.yaml", "# parameters used by this run (defaults filled in) of " + scene_.file +
-                                            "\n" + usedParametersYaml_);
+  writeTextFile("used_parameters.yaml",
+                "# parameters used by this run (defaults filled in) of " + scene_.file + "\n" + usedParametersYaml_);
   if (scene_.output.initial && !restarted_) writeSnapshotNow();
   if (rank_ != 0) return;
   const std::string path = scene_.output.directory + "/timeseries.csv";
   const bool fresh = !restarted_ || !std::filesystem::exists(path);
   timeseries_ = std::make_unique<std::ofstream>(path, fresh ? std::ios::trunc : std::ios::app);
   if (fresh)
-    *timeseries_ << "# step, time [" << scene_.units.time << "], dt [" << scene_.units.time
-                 << "], stability limit [" << scene_.units.time << "], limit set by, max fluid speed ["
-                 << scene_.units.velocity() << "], kinetic energy [" << scene_.units.mass << " "
-                 << scene_.units.specificEnergy() << "]\n";
+    *timeseries_ << "# step, time [" << scene_.units.time << "], dt [" << scene_.units.time << "], stability limit ["
+                 << scene_.units.time << "], limit set by, max fluid speed [" << scene_.units.velocity()
+                 << "], kinetic energy [" << scene_.units.mass << " " << scene_.units.specificEnergy() << "]\n";
 }
 
 void Simulation::printStart() const {
@@ -83,8 +85,8 @@ void Simulation::printStart() const {
               scene_.file.c_str(), static_cast<unsigned long long>(census_.count), scene_.dimension,
               scene_.kernel.describe().c_str(), ranks_, ranks_ > 1 ? "s" : "", decomposition_->describe().c_str());
   std::printf("particle state: %s\n", fluid_.layout().describe().c_str());
-  std::printf("stability limit at the start (t = %.6g %s): %.4g %s (%s)\n", time_, scene_.units.time.c_str(),
-              limit_.dt, scene_.units.time.c_str(), limit_.limit.c_str());
+  std::printf("stability limit at the start (t = %.6g %s): %.4g %s (%s)\n", time_, scene_.units.time.c_str(), limit_.dt,
+              scene_.units.time.c_str(), limit_.limit.c_str());
 }
 
 void Simulation::stepOrWriteLastGoodState() {
@@ -128,8 +130,7 @@ bool Simulation::checkpointIfStopRequested(double wallStart) {
   if (rank_ == 0)
     std::printf("stopped by %s at step %ld, t = %.9g %s: checkpoint %s written; continue with --restart %s\n",
                 stop == 2 ? "the wall-clock limit" : "a signal", step_, time_, scene_.units.time.c_str(),
-                snapshotFileName(scene_.output.directory, snapshotIndex_ - 1).c_str(),
-                scene_.output.directory.c_str());
+                snapshotFileName(scene_.output.directory, snapshotIndex_ - 1).c_str(), scene_.output.directory.c_str());
   return true;
 }
 
@@ -152,10 +153,11 @@ bool Simulation::steadyStateReached() {
   steadyChange_ = steady_.change(fluid_);
   const bool steady = steadyChange_ < t.steadyTolerance;
   if (rank_ == 0 && !options_.quiet)
-    std::printf("steady-state check at step %ld, t = %.6g %s: relative change of the %s over %ld steps %.3e (tolerance %.1e)\n",
-                step_, time_, scene_.units.time.c_str(),
-                t.steadySampleEvery > 0 ? "window-mean velocity field" : "velocity field", t.steadyEvery,
-                steadyChange_, t.steadyTolerance);
+    std::printf(
+        "steady-state check at step %ld, t = %.6g %s: relative change of the %s over %ld steps %.3e (tolerance %.1e)\n",
+        step_, time_, scene_.units.time.c_str(),
+        t.steadySampleEvery > 0 ? "window-mean velocity field" : "velocity field", t.steadyEvery, steadyChange_,
+        t.steadyTolerance);
   if (steady) steadyReached_ = true;
   return steady;
 }
@@ -193,7 +195,8 @@ RunSummary Simulation::finishRun(double wallStart, long firstStep) {
       problem = e.what();
     }
     MPI_Bcast(&ok, 1, MPI_INT, 0, comm_);
-    if (!ok) throw CollectiveError("cannot compute the L1 errors: " + (rank_ == 0 ? problem : std::string("see rank 0")));
+    if (!ok)
+      throw CollectiveError("cannot compute the L1 errors: " + (rank_ == 0 ? problem : std::string("see rank 0")));
     MPI_Bcast(&summary.errors, sizeof(L1Errors), MPI_BYTE, 0, comm_);
     summary.hasErrors = true;
   }
@@ -207,34 +210,35 @@ void Simulation::printSummary(const RunSummary& summary) const {
   // The steps of this invocation go with its wall time; a restart chain's totals come on their own line.
   const bool chain = summary.segments > 1 || summary.stepsRun != summary.steps;
   char range[64] = "";
-  if (chain) std::snprintf(range, sizeof range, " (steps %ld to %ld)", summary.steps - summary.stepsRun + 1, summary.steps);
-  std::printf("done: %ld steps%s to t = %.6g %s in %.3f s wall (%.3g particle-steps/s, %.3g pairs/s, "
-              "%.1f%% in exchange, peak memory %.1f MiB per rank)\n",
-              summary.stepsRun, range, summary.time, scene_.units.time.c_str(), summary.wallSeconds,
-              ps / summary.wallSeconds, static_cast<double>(summary.pairs) / summary.wallSeconds,
-              100.0 * summary.exchangeSeconds / summary.wallSeconds, summary.peakMemoryMiB);
+  if (chain)
+    std::snprintf(range, sizeof range, " (steps %ld to %ld)", summary.steps - summary.stepsRun + 1, summary.steps);
+  std::printf(
+      "done: %ld steps%s to t = %.6g %s in %.3f s wall (%.3g particle-steps/s, %.3g pairs/s, "
+      "%.1f%% in exchange, peak memory %.1f MiB per rank)\n",
+      summary.stepsRun, range, summary.time, scene_.units.time.c_str(), summary.wallSeconds, ps / summary.wallSeconds,
+      static_cast<double>(summary.pairs) / summary.wallSeconds, 100.0 * summary.exchangeSeconds / summary.wallSeconds,
+      summary.peakMemoryMiB);
   if (chain)
     std::printf("restart chain: %ld steps in all, %.3f s wall over %d segment%s\n", summary.steps,
                 summary.wallSecondsTotal, summary.segments, summary.segments > 1 ? "s" : "");
   if (scene_.time.steadyTolerance > 0)
     std::printf("%s at t = %.6g %s (step %ld): relative change of the velocity field %.3e, tolerance %.1e\n",
-                summary.steadyReached ? "steady state reached" : "steady state NOT reached by the end",
-                summary.time, scene_.units.time.c_str(), summary.steps, summary.steadyChange,
-                scene_.time.steadyTolerance);
-  std::printf("smallest stability limit over the run: %.4g %s (%s)\n", summary.smallestLimit,
-              scene_.units.time.c_str(), summary.smallestLimitName.c_str());
+                summary.steadyReached ? "steady state reached" : "steady state NOT reached by the end", summary.time,
+                scene_.units.time.c_str(), summary.steps, summary.steadyChange, scene_.time.steadyTolerance);
+  std::printf("smallest stability limit over the run: %.4g %s (%s)\n", summary.smallestLimit, scene_.units.time.c_str(),
+              summary.smallestLimitName.c_str());
   for (const auto& term : terms_) {
     const std::string report = term->runReport();
     if (!report.empty()) std::printf("%s\n", report.c_str());
   }
   if (summary.hasErrors) {
     const auto& e = summary.errors;
-    std::printf("L1 errors against the exact Riemann solution over %.4g < x < %.4g %s (%zu particles):\n"
-                "  density %.5g %s, velocity %.5g %s, pressure %.5g %s, internal energy %.5g %s\n",
-                scene_.riemann.windowMin, scene_.riemann.windowMax, scene_.units.length.c_str(), e.particles,
-                e.density, scene_.units.density(1).c_str(), e.velocity, scene_.units.velocity().c_str(),
-                e.pressure, scene_.units.pressure(1).c_str(), e.internalEnergy,
-                scene_.units.specificEnergy().c_str());
+    std::printf(
+        "L1 errors against the exact Riemann solution over %.4g < x < %.4g %s (%zu particles):\n"
+        "  density %.5g %s, velocity %.5g %s, pressure %.5g %s, internal energy %.5g %s\n",
+        scene_.riemann.windowMin, scene_.riemann.windowMax, scene_.units.length.c_str(), e.particles, e.density,
+        scene_.units.density(1).c_str(), e.velocity, scene_.units.velocity().c_str(), e.pressure,
+        scene_.units.pressure(1).c_str(), e.internalEnergy, scene_.units.specificEnergy().c_str());
   }
   std::fflush(stdout);
 }

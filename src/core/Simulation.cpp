@@ -48,11 +48,10 @@ Simulation::Simulation(MPI_Comm comm, ParamTree& params, RunOptions options)
   minLimit_ = limit_;
   if (scene_.time.mode == TimeConfig::Mode::Fixed && scene_.time.dt > limit_.dt) {
     std::ostringstream msg;
-    msg << "key 'time.dt' in " << scene_.file << ": the fixed step " << scene_.time.dt << " "
-        << scene_.units.time << " exceeds the stability limit " << limit_.dt << " " << scene_.units.time
-        << " set by " << limit_.limit << " (kernel '" << scene_.kernel.describe()
-        << "', gradient length " << gradientLength_ << " h); use time.dt <= " << limit_.dt
-        << " or time.mode: adaptive";
+    msg << "key 'time.dt' in " << scene_.file << ": the fixed step " << scene_.time.dt << " " << scene_.units.time
+        << " exceeds the stability limit " << limit_.dt << " " << scene_.units.time << " set by " << limit_.limit
+        << " (kernel '" << scene_.kernel.describe() << "', gradient length " << gradientLength_
+        << " h); use time.dt <= " << limit_.dt << " or time.mode: adaptive";
     throw SceneError(msg.str());
   }
 }
@@ -76,8 +75,7 @@ std::shared_ptr<const StateLayout> Simulation::buildTerms(ParamNode root) {
   if (scene_.smoothing.mode == SmoothingLengthConfig::Mode::Variable)
     terms_.push_back(std::make_unique<VariableSmoothingLength>(scene_.smoothing.eta));
   // Stages run in order Density, EquationOfState, Force, Update; keep the scene's order within a stage.
-  std::stable_sort(terms_.begin(), terms_.end(),
-                   [](const auto& a, const auto& b) { return a->stage() < b->stage(); });
+  std::stable_sort(terms_.begin(), terms_.end(), [](const auto& a, const auto& b) { return a->stage() < b->stage(); });
   StateDeclaration state;
   for (auto& term : terms_) {
     state.beginTerm(term->name());
@@ -115,8 +113,7 @@ void Simulation::buildParticles(ParamNode root) {
       fluid_.h[i] = all.h[k];  // set by the builder (the smoothing lengths of an initial-condition file)
     else if (scene_.smoothing.mode == SmoothingLengthConfig::Mode::Constant || scene_.smoothing.value > 0)
       fluid_.h[i] = scene_.smoothing.value;
-    else
-      fluid_.h[i] = scene_.smoothing.eta * std::pow(all.mass[k] / all.rho[k], 1.0 / d);
+    else fluid_.h[i] = scene_.smoothing.eta * std::pow(all.mass[k] / all.rho[k], 1.0 / d);
   }
   fluid_.nOwned = fluid_.size();
 }
@@ -154,13 +151,17 @@ void Simulation::rebalanceIfNeeded() {
   // Every rank gets every position and weight, and builds the same new decomposition.
   std::vector<double> mine(4 * n);
   for (std::size_t i = 0; i < n; ++i) {
-    mine[4 * i] = fluid_.pos[i].x; mine[4 * i + 1] = fluid_.pos[i].y; mine[4 * i + 2] = fluid_.pos[i].z;
+    mine[4 * i] = fluid_.pos[i].x;
+    mine[4 * i + 1] = fluid_.pos[i].y;
+    mine[4 * i + 2] = fluid_.pos[i].z;
     mine[4 * i + 3] = weights[i];
   }
   int count = static_cast<int>(mine.size());
   std::vector<int> counts(static_cast<std::size_t>(ranks_)), displs(static_cast<std::size_t>(ranks_), 0);
   MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
-  for (int r = 1; r < ranks_; ++r) displs[static_cast<std::size_t>(r)] = displs[static_cast<std::size_t>(r - 1)] + counts[static_cast<std::size_t>(r - 1)];
+  for (int r = 1; r < ranks_; ++r)
+    displs[static_cast<std::size_t>(r)] =
+        displs[static_cast<std::size_t>(r - 1)] + counts[static_cast<std::size_t>(r - 1)];
   std::vector<double> all(static_cast<std::size_t>(displs.back() + counts.back()));
   MPI_Allgatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE, comm_);
   std::vector<Vec3> positions(all.size() / 4);
@@ -188,8 +189,10 @@ void Simulation::buildNeighbours() {
   const double reach = scene_.kernel.support() * hMax;
   for (int a = 0; a < scene_.dimension; ++a)
     if (scene_.periodic[a] && scene_.domainMax[a] - scene_.domainMin[a] < 2.0 * reach)
-      throw CollectiveError("the periodic axis " + std::to_string(a) + " of the domain is shorter than two kernel "
-                            "supports (" + std::to_string(2.0 * reach) + "): make the box longer or h smaller");
+      throw CollectiveError("the periodic axis " + std::to_string(a) +
+                            " of the domain is shorter than two kernel "
+                            "supports (" +
+                            std::to_string(2.0 * reach) + "): make the box longer or h smaller");
   exchange_.buildHalo(fluid_, *decomposition_, reach);
 
   CellGrid grid;
@@ -225,15 +228,17 @@ void Simulation::computeDerivatives() {
 }
 
 PhysicsContext Simulation::physicsContext() {
-  return PhysicsContext{fluid_, neighbours_, scene_, gradientLength_,
-                        [this](std::vector<double>& values, int components) {
-                          exchange_.updateHaloField(fluid_, values, components);
-                        },
-                        [this](double local) {
-                          double global = 0.0;
-                          MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, comm_);
-                          return global;
-                        }};
+  return PhysicsContext{
+      fluid_,
+      neighbours_,
+      scene_,
+      gradientLength_,
+      [this](std::vector<double>& values, int components) { exchange_.updateHaloField(fluid_, values, components); },
+      [this](double local) {
+        double global = 0.0;
+        MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, comm_);
+        return global;
+      }};
 }
 
 void Simulation::implicitHalfStep(double halfStep) {
@@ -248,7 +253,10 @@ TimeStepVote Simulation::collectLimit() {
   const PhysicsContext ctx = physicsContext();
   TimeStepVote local;
   for (const auto& term : terms_) term->voteTimeStep(ctx, local);
-  struct { double dt; int rank; } mine{local.dt, rank_}, best{};
+  struct {
+    double dt;
+    int rank;
+  } mine{local.dt, rank_}, best{};
   MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm_);
   // The name of the limit travels from the rank that set it.
   char name[64] = {0};
@@ -283,9 +291,9 @@ void Simulation::step() {
   dt_ = chooseDt();
   if (!(dt_ >= scene_.time.dtMin) || !(dt_ > 0)) {
     std::ostringstream msg;
-    msg << "time step collapsed at step " << step_ << ", t = " << time_ << " " << scene_.units.time
-        << ": dt = " << dt_ << " " << scene_.units.time << " is below time.dt_min = " << scene_.time.dtMin
-        << " (limit set by " << limit_.limit << ")";
+    msg << "time step collapsed at step " << step_ << ", t = " << time_ << " " << scene_.units.time << ": dt = " << dt_
+        << " " << scene_.units.time << " is below time.dt_min = " << scene_.time.dtMin << " (limit set by "
+        << limit_.limit << ")";
     throw CollectiveError(msg.str());
   }
   integrator_.beginStep(fluid_, dt_);
@@ -306,10 +314,9 @@ void Simulation::step() {
   const bool more = time_ < scene_.time.end * (1.0 - 1e-12);
   if (scene_.time.mode == TimeConfig::Mode::Fixed && more && scene_.time.dt > limit_.dt) {
     std::ostringstream msg;
-    msg << "the fixed step time.dt = " << scene_.time.dt << " " << scene_.units.time
-        << " exceeds the stability limit " << limit_.dt << " " << scene_.units.time << " (" << limit_.limit
-        << ") at step " << step_ << ", t = " << time_ << " " << scene_.units.time
-        << "; rerun with a smaller time.dt or with time.mode: adaptive";
+    msg << "the fixed step time.dt = " << scene_.time.dt << " " << scene_.units.time << " exceeds the stability limit "
+        << limit_.dt << " " << scene_.units.time << " (" << limit_.limit << ") at step " << step_ << ", t = " << time_
+        << " " << scene_.units.time << "; rerun with a smaller time.dt or with time.mode: adaptive";
     throw StabilityLimitError(msg.str());
   }
 }

@@ -23,8 +23,10 @@ void Simulation::writeTextFile(const std::string& name, const std::string& text)
     std::ofstream out(tmp);
     out << text;
     out.close();
-    if (!out) { ok = 0; error = "cannot write " + tmp; }
-    else std::filesystem::rename(tmp, path);
+    if (!out) {
+      ok = 0;
+      error = "cannot write " + tmp;
+    } else std::filesystem::rename(tmp, path);
   }
   MPI_Bcast(&ok, 1, MPI_INT, 0, comm_);
   if (!ok) throw CollectiveError(rank_ == 0 ? error : "rank 0 could not write " + name);
@@ -116,12 +118,13 @@ void Simulation::printProgress(double wallStart, long firstStep) {
       left = std::min(left, static_cast<double>(scene_.time.maxSteps - step_) * wall / static_cast<double>(steps));
     eta = formatDuration(left);
   }
-  std::printf("step %6ld  t = %.6g %s (%.1f%% of %.6g %s)  dt = %.4g %s (%s; limit %.4g %s from %s)  N = %llu  "
-              "%.3g particle-steps/s  wall %s, ETA %s\n",
-              step_, time_, scene_.units.time.c_str(), done, scene_.time.end, scene_.units.time.c_str(), dt_,
-              scene_.units.time.c_str(), scene_.time.mode == TimeConfig::Mode::Fixed ? "fixed" : "adaptive",
-              limit_.dt, scene_.units.time.c_str(), limit_.limit.c_str(),
-              static_cast<unsigned long long>(census_.count), rate, formatDuration(wall).c_str(), eta.c_str());
+  std::printf(
+      "step %6ld  t = %.6g %s (%.1f%% of %.6g %s)  dt = %.4g %s (%s; limit %.4g %s from %s)  N = %llu  "
+      "%.3g particle-steps/s  wall %s, ETA %s\n",
+      step_, time_, scene_.units.time.c_str(), done, scene_.time.end, scene_.units.time.c_str(), dt_,
+      scene_.units.time.c_str(), scene_.time.mode == TimeConfig::Mode::Fixed ? "fixed" : "adaptive", limit_.dt,
+      scene_.units.time.c_str(), limit_.limit.c_str(), static_cast<unsigned long long>(census_.count), rate,
+      formatDuration(wall).c_str(), eta.c_str());
   std::fflush(stdout);
   if (timeseries_) timeseries_->flush();  // keep timeseries.csv as current as the progress lines
 }
@@ -150,17 +153,16 @@ void Simulation::writeErrors(const RunSummary& s) const {
   out.precision(10);
   out << "# run summary of " << scene_.file << "\n";
   out << "scene: " << scene_.name << "\nkernel: " << scene_.kernel.describe() << "\nranks: " << ranks_
-      << "\nparticles: " << s.particles << "\nsteps: " << s.steps << "\ntime: " << s.time
-      << "  # " << scene_.units.time << "\nwall_time_s: " << s.wallSeconds
-      << "\nsteps_this_run: " << s.stepsRun
+      << "\nparticles: " << s.particles << "\nsteps: " << s.steps << "\ntime: " << s.time << "  # " << scene_.units.time
+      << "\nwall_time_s: " << s.wallSeconds << "\nsteps_this_run: " << s.stepsRun
       << "\nwall_time_total_s: " << s.wallSecondsTotal << "  # summed over the segments of a restart chain"
-      << "\nsegments: " << s.segments
-      << "\nparticle_steps_per_s: " << static_cast<double>(s.particles) * static_cast<double>(s.stepsRun) / s.wallSeconds
+      << "\nsegments: " << s.segments << "\nparticle_steps_per_s: "
+      << static_cast<double>(s.particles) * static_cast<double>(s.stepsRun) / s.wallSeconds
       << "\npairs_per_s: " << static_cast<double>(s.pairs) / s.wallSeconds
       << "\nsmallest_stability_limit: " << s.smallestLimit << "  # " << scene_.units.time << ", " << s.smallestLimitName
       << "\nsteady_state_reached: " << (s.steadyReached ? "true" : "false")
-      << "\nsteady_state_change: " << s.steadyChange
-      << "\nexchange_time_s: " << s.exchangeSeconds << "\npeak_memory_mib: " << s.peakMemoryMiB << "\n";
+      << "\nsteady_state_change: " << s.steadyChange << "\nexchange_time_s: " << s.exchangeSeconds
+      << "\npeak_memory_mib: " << s.peakMemoryMiB << "\n";
   if (s.hasErrors) {
     out << "window: [" << scene_.riemann.windowMin << ", " << scene_.riemann.windowMax << "]\n"
         << "window_particles: " << s.errors.particles << "\n"
@@ -180,10 +182,20 @@ GatheredParticles Simulation::gather() const {
   local.reserve(fluid_.nOwned * kValues);
   for (std::size_t i = 0; i < fluid_.nOwned; ++i) {
     if (fluid_.isBoundary[i]) continue;
-    const double values[kValues] = {static_cast<double>(fluid_.id[i]), fluid_.pos[i].x, fluid_.pos[i].y,
-                                    fluid_.pos[i].z, fluid_.vel[i].x, fluid_.vel[i].y, fluid_.vel[i].z,
-                                    fluid_.mass[i], fluid_.rho[i], fluid_.pressure[i], hasEnergy ? fluid_.u[i] : 0.0, fluid_.h[i],
-                                    0.0, 0.0};
+    const double values[kValues] = {static_cast<double>(fluid_.id[i]),
+                                    fluid_.pos[i].x,
+                                    fluid_.pos[i].y,
+                                    fluid_.pos[i].z,
+                                    fluid_.vel[i].x,
+                                    fluid_.vel[i].y,
+                                    fluid_.vel[i].z,
+                                    fluid_.mass[i],
+                                    fluid_.rho[i],
+                                    fluid_.pressure[i],
+                                    hasEnergy ? fluid_.u[i] : 0.0,
+                                    fluid_.h[i],
+                                    0.0,
+                                    0.0};
     local.insert(local.end(), values, values + kValues);
   }
   int count = static_cast<int>(local.size());
@@ -200,13 +212,17 @@ GatheredParticles Simulation::gather() const {
   const std::size_t n = all.size() / kValues;
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return all[a * kValues] < all[b * kValues]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return all[a * kValues] < all[b * kValues]; });
   for (std::size_t k : order) {
     const double* v = &all[k * kValues];
     g.id.push_back(static_cast<std::uint64_t>(v[0]));
     g.pos.push_back({v[1], v[2], v[3]});
     g.vel.push_back({v[4], v[5], v[6]});
-    g.mass.push_back(v[7]); g.rho.push_back(v[8]); g.pressure.push_back(v[9]); g.u.push_back(v[10]);
+    g.mass.push_back(v[7]);
+    g.rho.push_back(v[8]);
+    g.pressure.push_back(v[9]);
+    g.u.push_back(v[10]);
     g.h.push_back(v[11]);
   }
   return g;

@@ -3,8 +3,8 @@
 #include <dirent.h>
 
 #include <algorithm>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <sstream>
 #include <type_traits>
 
@@ -81,7 +81,10 @@ void Simulation::restart(const std::string& requested) {
   all.nOwned = all.size();
   ParticleCensus fromFile;
   fromFile.count = all.size();
-  for (auto id : all.id) { fromFile.idSum += id; fromFile.idSquareSum += id * id; }
+  for (auto id : all.id) {
+    fromFile.idSum += id;
+    fromFile.idSquareSum += id * id;
+  }
   if (!(fromFile == census_) || h.dimension != scene_.dimension) {
     std::ostringstream msg;
     msg << "--restart: snapshot '" << path << "' holds " << fromFile.count << " particles in " << h.dimension
@@ -128,7 +131,8 @@ void Simulation::restart(const std::string& requested) {
     if (key == "RestartSegments" && !values.empty()) segmentsBefore_ = static_cast<int>(std::lround(values.front()));
   }
   restarted_ = true;
-  if (integrator_.hasImplicitTerms()) buildImplicitNeighbours();  // the first implicit half step needs the neighbour lists
+  if (integrator_.hasImplicitTerms())
+    buildImplicitNeighbours();  // the first implicit half step needs the neighbour lists
   if (rank_ == 0)
     std::printf("restart from %s: t = %.9g %s, step %ld\n", path.c_str(), time_, scene_.units.time.c_str(), step_);
 }

@@ -14,7 +14,8 @@ void EquationOfStateModel::compute(const double* rho, const double* u, double* p
 }
 
 double EquationOfStateModel::densityOfPressure(double) const {
-  throw std::logic_error("the " + name() + " equation of state has no density of a pressure alone (it is not barotropic)");
+  throw std::logic_error("the " + name() +
+                         " equation of state has no density of a pressure alone (it is not barotropic)");
 }
 
 double EquationOfStateModel::internalEnergyOfPressure(double, double) const {

@@ -26,9 +26,7 @@ std::string number(double v) {
   return out.str();
 }
 
-bool isIndex(const std::string& s) {
-  return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
-}
+bool isIndex(const std::string& s) { return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos; }
 
 std::string lineOf(const YAML::Node& n) {
   const auto mark = n.Mark();
@@ -84,8 +82,7 @@ YAML::Node walkCreate(YAML::Node root, const std::vector<std::string>& parts, co
                          std::to_string(cur.size()) + " entries)");
       next.reset(cur[std::stoul(p)]);
     } else {
-      if (cur.IsScalar())
-        throw SceneError("--set " + full + ": '" + p + "' is below a scalar value");
+      if (cur.IsScalar()) throw SceneError("--set " + full + ": '" + p + "' is below a scalar value");
       next.reset(cur[p]);
     }
     cur.reset(next);
@@ -138,9 +135,8 @@ ParamTree ParamTree::fromString(const std::string& text, const std::string& sour
   try {
     state->document = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw SceneError("YAML syntax error in " + sourceName + " at line " +
-                     std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1) +
-                     ": " + e.msg);
+    throw SceneError("YAML syntax error in " + sourceName + " at line " + std::to_string(e.mark.line + 1) +
+                     ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
   // yaml-cpp keeps the first of two equal keys silently: refuse duplicates with their lines.
   struct DuplicateCheck {
@@ -170,8 +166,7 @@ ParamTree ParamTree::fromString(const std::string& text, const std::string& sour
 
 void ParamTree::applyOverride(const std::string& assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw SceneError("--set expects key.path=value, got '" + assignment + "'");
+  if (eq == std::string::npos || eq == 0) throw SceneError("--set expects key.path=value, got '" + assignment + "'");
   const std::string key = assignment.substr(0, eq);
   const std::string valueText = assignment.substr(eq + 1);
   YAML::Node value;
@@ -277,8 +272,9 @@ void ParamTree::checkAllUsed() const {
   if (fromCommandLine) msg += fromFile ? " and on the command line" : " on the command line";
   msg += ":";
   for (const auto& l : lines) msg += "\n  " + l;
-  msg += "\n(a key is unused when it is misspelt, or belongs to a physics term the scene does not enable;"
-         " see README.md, 'Scene file reference')";
+  msg +=
+      "\n(a key is unused when it is misspelt, or belongs to a physics term the scene does not enable;"
+      " see README.md, 'Scene file reference')";
   throw SceneError(msg);
 }
 
@@ -290,9 +286,7 @@ std::string ParamTree::usedAsYaml() const {
 
 // ---------------------------------------------------------------- ParamNode
 
-std::string ParamNode::childPath(const std::string& key) const {
-  return path_.empty() ? key : path_ + "." + key;
-}
+std::string ParamNode::childPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
 
 YAML::Node ParamNode::lookup(const std::string& key) const {
   state_->asked[generalPath(path_)].insert(key);
@@ -462,8 +456,7 @@ double ParamNode::nonNegative(const std::string& key, double fallback) const {
 }
 double ParamNode::inRange(const std::string& key, double fallback, double lo, double hi) const {
   const double v = get<double>(key, fallback);
-  if (v < lo || v > hi)
-    fail(key, "must lie in [" + number(lo) + ", " + number(hi) + "], got " + number(v));
+  if (v < lo || v > hi) fail(key, "must lie in [" + number(lo) + ", " + number(hi) + "], got " + number(v));
   return v;
 }
 
@@ -494,8 +487,8 @@ std::vector<double> ParamNode::vector(const std::string& key, std::size_t expect
   }
   if (!n.IsSequence()) fail(key, "must be a list of " + std::to_string(expected) + " numbers");
   if (n.size() != expected)
-    fail(key, "must have " + std::to_string(expected) + " entries (one per dimension), got " +
-                  std::to_string(n.size()));
+    fail(key,
+         "must have " + std::to_string(expected) + " entries (one per dimension), got " + std::to_string(n.size()));
   for (std::size_t i = 0; i < n.size(); ++i) {
     try {
       out.push_back(n[i].as<double>());

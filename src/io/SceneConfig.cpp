@@ -137,13 +137,15 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
     if (cfg.time.steadyCells < 1 || cfg.time.steadyCells > 1000) steady.fail("cells", "must be between 1 and 1000");
     cfg.time.steadySampleEvery = steady.get<long>("sample_every", 0L);
     if (cfg.time.steadySampleEvery < 0 || cfg.time.steadySampleEvery > cfg.time.steadyEvery)
-      steady.fail("sample_every", "must be between 0 (off) and every_steps (" + std::to_string(cfg.time.steadyEvery) + ")");
+      steady.fail("sample_every",
+                  "must be between 0 (off) and every_steps (" + std::to_string(cfg.time.steadyEvery) + ")");
   }
 
   if (root.has("output")) {
     const ParamNode out = root.child("output");
     cfg.output.directory = out.get<std::string>("directory", "output/" + cfg.name);
-    if (cfg.output.directory.empty()) out.fail("directory", "must not be empty (leave the key out for output/" + cfg.name + ")");
+    if (cfg.output.directory.empty())
+      out.fail("directory", "must not be empty (leave the key out for output/" + cfg.name + ")");
     cfg.output.everyTime = out.nonNegative("every_time", 0.0);
     cfg.output.everySteps = out.get<long>("every_steps", 0L);
     if (cfg.output.everySteps < 0) out.fail("every_steps", "must not be negative");
@@ -164,13 +166,15 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
     cfg.decomposition.rebalanceEvery = dec.get<long>("rebalance_every", 50L);
     if (cfg.decomposition.rebalanceEvery < 0) dec.fail("rebalance_every", "must not be negative");
     cfg.decomposition.imbalance = dec.get<double>("imbalance", 1.1);
-    if (!(cfg.decomposition.imbalance >= 1.0)) dec.fail("imbalance", "must be at least 1 (1.1: rebalance at 10 % above the mean)");
+    if (!(cfg.decomposition.imbalance >= 1.0))
+      dec.fail("imbalance", "must be at least 1 (1.1: rebalance at 10 % above the mean)");
   }
 
   if (cfg.decomposition.axis < 0) {  // the longest axis of the domain
     cfg.decomposition.axis = 0;
     for (int a = 1; a < cfg.dimension; ++a)
-      if (cfg.domainMax[a] - cfg.domainMin[a] > cfg.domainMax[cfg.decomposition.axis] - cfg.domainMin[cfg.decomposition.axis])
+      if (cfg.domainMax[a] - cfg.domainMin[a] >
+          cfg.domainMax[cfg.decomposition.axis] - cfg.domainMin[cfg.decomposition.axis])
         cfg.decomposition.axis = a;
   }
 
@@ -181,8 +185,12 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
       cfg.riemann.enabled = true;
       const auto left = r.vector("left", 3);
       const auto right = r.vector("right", 3);
-      cfg.riemann.rhoL = left[0]; cfg.riemann.uL = left[1]; cfg.riemann.pL = left[2];
-      cfg.riemann.rhoR = right[0]; cfg.riemann.uR = right[1]; cfg.riemann.pR = right[2];
+      cfg.riemann.rhoL = left[0];
+      cfg.riemann.uL = left[1];
+      cfg.riemann.pL = left[2];
+      cfg.riemann.rhoR = right[0];
+      cfg.riemann.uR = right[1];
+      cfg.riemann.pR = right[2];
       if (!(left[0] > 0 && left[2] > 0)) r.fail("left", "density and pressure must be positive");
       if (!(right[0] > 0 && right[2] > 0)) r.fail("right", "density and pressure must be positive");
       cfg.riemann.x0 = r.get<double>("x0", 0.0);

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <type_traits>
@@ -33,18 +33,18 @@ void writeStringAttr(const Checker& c, hid_t obj, const std::string& name, const
   c.ok(H5Tset_size(type.get(), value.size() + 1), "set string size");
   c.ok(H5Tset_strpad(type.get(), H5T_STR_NULLTERM), "set string padding");
   Handle space = c.make(H5Screate(H5S_SCALAR), H5Sclose, "create scalar dataspace");
-  Handle attr = c.make(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                       H5Aclose, "create attribute " + name);
+  Handle attr = c.make(H5Acreate2(obj, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                       "create attribute " + name);
   c.ok(H5Awrite(attr.get(), type.get(), value.c_str()), "write attribute " + name);
 }
 
 /// n == 0 with scalar: a scalar attribute; otherwise a 1-D array of n (n == 0: null dataspace).
-void writeNumAttr(const Checker& c, hid_t obj, const std::string& name, hid_t mem, hid_t file,
-                  const void* data, hsize_t n, bool scalar = false) {
+void writeNumAttr(const Checker& c, hid_t obj, const std::string& name, hid_t mem, hid_t file, const void* data,
+                  hsize_t n, bool scalar = false) {
   const hid_t sp = scalar ? H5Screate(H5S_SCALAR) : n ? H5Screate_simple(1, &n, nullptr) : H5Screate(H5S_NULL);
   Handle space = c.make(sp, H5Sclose, "create dataspace for attribute " + name);
-  Handle attr = c.make(H5Acreate2(obj, name.c_str(), file, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                       H5Aclose, "create attribute " + name);
+  Handle attr = c.make(H5Acreate2(obj, name.c_str(), file, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                       "create attribute " + name);
   if (scalar || n > 0) c.ok(H5Awrite(attr.get(), mem, data), "write attribute " + name);
 }
 
@@ -77,7 +77,10 @@ FileFrame fileFrame(MPI_Comm comm, const SnapshotHeader& h, const Particles& flu
   double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, hmax = 0.0;
   auto scan = [&](const Particles& p) {
     for (std::size_t i = 0; i < p.nOwned; ++i) {
-      for (int a = 0; a < 3; ++a) { lo[a] = std::min(lo[a], p.pos[i][a]); hi[a] = std::max(hi[a], p.pos[i][a]); }
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], p.pos[i][a]);
+        hi[a] = std::max(hi[a], p.pos[i][a]);
+      }
       hmax = std::max(hmax, p.h[i]);
     }
   };
@@ -89,7 +92,11 @@ FileFrame fileFrame(MPI_Comm comm, const SnapshotHeader& h, const Particles& flu
   MPI_Allreduce(&hmax, &globalH, 1, MPI_DOUBLE, MPI_MAX, comm);
   FileFrame f;
   for (int a = 0; a < 3; ++a) {
-    if (a >= h.dimension) { f.offset[a] = -0.5; f.box[a] = 1.0; continue; }
+    if (a >= h.dimension) {
+      f.offset[a] = -0.5;
+      f.box[a] = 1.0;
+      continue;
+    }
     const double dmin = h.boxMin[a], dmax = h.boxMin[a] + h.boxSize[a];
     const bool empty = globalLo[a] > globalHi[a];
     if (empty || (globalLo[a] >= dmin && globalHi[a] < dmax)) {
@@ -121,13 +128,15 @@ FileFrame fileFrame(MPI_Comm comm, const SnapshotHeader& h, const Particles& flu
 /// SWIFT's per-dataset unit attributes (what swiftsimio reads) and the human-readable "Units".
 void writeUnitAttrs(const Checker& c, hid_t dset, const SnapshotHeader& h, Quantity q, const std::string& description) {
   const Dimensions d = quantityDimensions(q, h.dimension);
-  const double exps[5] = {static_cast<double>(d.length), static_cast<double>(d.mass), static_cast<double>(d.time), 0, 0};
+  const double exps[5] = {static_cast<double>(d.length), static_cast<double>(d.mass), static_cast<double>(d.time), 0,
+                          0};
   const char* names[5] = {"U_L exponent", "U_M exponent", "U_t exponent", "U_I exponent", "U_T exponent"};
   for (int k = 0; k < 5; ++k) writeNumAttr(c, dset, names[k], H5T_NATIVE_DOUBLE, H5T_IEEE_F32LE, &exps[k], 1);
   const double zero = 0.0, cgs = h.units.cgsFactor(d);
   writeNumAttr(c, dset, "a-scale exponent", H5T_NATIVE_DOUBLE, H5T_IEEE_F32LE, &zero, 1);
   writeNumAttr(c, dset, "h-scale exponent", H5T_NATIVE_DOUBLE, H5T_IEEE_F32LE, &zero, 1);
-  writeNumAttr(c, dset, "Conversion factor to CGS (not including cosmology)", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, &cgs, 1);
+  writeNumAttr(c, dset, "Conversion factor to CGS (not including cosmology)", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, &cgs,
+               1);
   writeNumAttr(c, dset, "Conversion factor to physical CGS (including cosmology)", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE,
                &cgs, 1);
   const UnitSystem cgsUnits{"cm", "g", "s"};
@@ -178,7 +187,8 @@ void writeGroup(MPI_Comm comm, const Checker& c, hid_t file, hid_t dxpl, const c
       const hsize_t dims[2] = {nTotal, static_cast<hsize_t>(comps)};
       Handle space = c.make(H5Screate_simple(rank2, dims, nullptr), H5Sclose, "create dataspace for " + what);
       dset = c.make(H5Dcreate2(group.get(), f.dataset.c_str(), fileType(f.type), space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                               H5P_DEFAULT), H5Dclose, "create dataset " + what);
+                               H5P_DEFAULT),
+                    H5Dclose, "create dataset " + what);
       writeUnitAttrs(c, dset.get(), header, f.quantity, f.name);
       if (nTotal == 0) return;
       fileSel = c.make(H5Dget_space(dset.get()), H5Sclose, "get dataspace of " + what);
@@ -197,8 +207,7 @@ void writeGroup(MPI_Comm comm, const Checker& c, hid_t file, hid_t dxpl, const c
     stage(comm, [&] {
       const double dummy[3] = {0, 0, 0};
       const void* data = nLocal > 0 ? columns[i].data : dummy;
-      c.ok(H5Dwrite(dset.get(), memType(f.type), memSpace.get(), fileSel.get(), dxpl, data),
-           "write dataset " + what);
+      c.ok(H5Dwrite(dset.get(), memType(f.type), memSpace.get(), fileSel.get(), dxpl, data), "write dataset " + what);
       c.ok(dset.close(), "close dataset " + what);
     });
   }
@@ -210,8 +219,8 @@ void writeHeader(const Checker& c, hid_t file, const SnapshotHeader& h, const un
   Handle gcpl = c.make(H5Pcreate(H5P_GROUP_CREATE), H5Pclose, "create group property list");
   c.ok(H5Pset_attr_creation_order(gcpl.get(), H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
        "track attribute creation order");
-  Handle g = c.make(H5Gcreate2(file, "/Header", H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose,
-                    "create group /Header");
+  Handle g =
+      c.make(H5Gcreate2(file, "/Header", H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose, "create group /Header");
   const hid_t d64 = H5T_NATIVE_DOUBLE, f64 = H5T_IEEE_F64LE, i32 = H5T_NATIVE_INT32, fi32 = H5T_STD_I32LE;
   // SWIFT stores its header values as arrays (of one value where there is one).
   const std::int32_t dim = h.dimension, one = 1, zero = 0;
@@ -234,8 +243,8 @@ void writeHeader(const Checker& c, hid_t file, const SnapshotHeader& h, const un
   writeNumAttr(c, g.get(), "Redshift", d64, f64, &redshift, 1);
   writeNumAttr(c, g.get(), "Scale-factor", d64, f64, &scaleFactor, 1);
   writeNumAttr(c, g.get(), "NumFilesPerSnapshot", i32, fi32, &one, 1);
-  for (const char* flag : {"Flag_Entropy_ICs", "Flag_Sfr", "Flag_Cooling", "Flag_Feedback", "Flag_StellarAge",
-                           "Flag_Metals"})
+  for (const char* flag :
+       {"Flag_Entropy_ICs", "Flag_Sfr", "Flag_Cooling", "Flag_Feedback", "Flag_StellarAge", "Flag_Metals"})
     writeNumAttr(c, g.get(), flag, i32, fi32, &zero, 1);
   writeNumAttr(c, g.get(), "Flag_DoublePrecision", i32, fi32, &one, 1);  // every dataset is 64-bit
   // yt's SWIFT frontend recognises a file by Code = SWIFT (the layout); CodeVersion names this solver.
@@ -308,8 +317,7 @@ void checkInput(const std::string& path, const SnapshotHeader& h, const Particle
     const std::size_t per = std::is_same_v<T, Vec3> ? 1 : static_cast<std::size_t>(spec.components);
     if (!spec.dataset.empty() && column.size() < n * per) short_ = true;
   });
-  if (short_)
-    throw std::runtime_error("snapshot '" + path + "': " + what + " particle fields are shorter than nOwned");
+  if (short_) throw std::runtime_error("snapshot '" + path + "': " + what + " particle fields are shorter than nOwned");
   if (h.dimension < 1 || h.dimension > 3)
     throw std::runtime_error("snapshot '" + path + "': invalid dimension " + std::to_string(h.dimension));
   try {
@@ -329,8 +337,8 @@ void checkInput(const std::string& path, const SnapshotHeader& h, const Particle
 }
 
 /// Writes the whole HDF5 file at `file` (collective); every handle is closed when it returns or throws.
-void writeHdf5(MPI_Comm comm, const std::string& file, const SnapshotHeader& header, const Particles& fluid,
-               const Particles* boundary, const unsigned long long counts[2]) {
+FileFrame writeHdf5(MPI_Comm comm, const std::string& file, const SnapshotHeader& header, const Particles& fluid,
+                    const Particles* boundary, const unsigned long long counts[2]) {
   const Checker c{file};
   stage(comm, [&] {
     checkInput(file, header, fluid, "fluid");
@@ -352,31 +360,44 @@ void writeHdf5(MPI_Comm comm, const std::string& file, const SnapshotHeader& hea
   if (boundary && counts[1] > 0)
     writeGroup(comm, c, fileId.get(), dxpl.get(), kGroupNames[1], header, *boundary, frame);
   stage(comm, [&] { c.ok(fileId.close(), "close file"); });
+  return frame;
 }
 
-XdmfGrid xdmfGrid(const char* name, const char* group, std::uint64_t count, const Particles& p) {
+/// The XDMF grid of a group, in the solver's frame: SolverCoordinates where the file has them,
+/// otherwise Coordinates + CoordinateOffset; each attribute with its Units string.
+XdmfGrid xdmfGrid(const char* name, const char* group, std::uint64_t count, const Particles& p, const SnapshotHeader& h,
+                  const FileFrame& frame) {
   XdmfGrid g{name, group, count, {}};
   for (const DatasetColumn& column : datasetColumns(p)) {
     const FieldSpec& f = *column.spec;
     const bool integer = f.type != ValueType::F64;
     g.fields.push_back({f.dataset, f.components, integer ? (f.type == ValueType::U64 ? "UInt" : "Int") : "Float",
-                        f.type == ValueType::I32 ? 4 : (f.type == ValueType::U8 ? 1 : 8)});
+                        f.type == ValueType::I32 ? 4 : (f.type == ValueType::U8 ? 1 : 8),
+                        h.units.format(quantityDimensions(f.quantity, h.dimension))});
+  }
+  if (!frame.exact) {
+    g.fields.push_back(
+        {kSolverCoordinates, 3, "Float", 8, h.units.format(quantityDimensions(Quantity::Length, h.dimension))});
+    g.geometry = kSolverCoordinates;
+  } else {
+    for (int a = 0; a < 3; ++a) g.geometryOffset[a] = frame.offset[a];
   }
   return g;
 }
 
 }  // namespace
 
-void writeSnapshot(MPI_Comm comm, const std::string& path, const SnapshotHeader& header,
-                   const Particles& fluid, const Particles* boundary) {
+void writeSnapshot(MPI_Comm comm, const std::string& path, const SnapshotHeader& header, const Particles& fluid,
+                   const Particles* boundary) {
   ErrorSilencer silence;
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   const std::string tmp = path + ".tmp";
   unsigned long long local[2] = {fluid.nOwned, boundary ? boundary->nOwned : 0}, counts[2] = {0, 0};
   MPI_Allreduce(local, counts, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  FileFrame frame;
   try {
-    writeHdf5(comm, tmp, header, fluid, boundary, counts);  // throws on all ranks alike, handles closed
+    frame = writeHdf5(comm, tmp, header, fluid, boundary, counts);  // throws on all ranks alike, handles closed
   } catch (...) {
     if (rank == 0) std::remove(tmp.c_str());
     throw;
@@ -391,8 +412,11 @@ void writeSnapshot(MPI_Comm comm, const std::string& path, const SnapshotHeader&
       const std::size_t slash = path.find_last_of('/');
       const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
       writeXdmf(xdmfPathFor(path), base, header.time,
-                {xdmfGrid("Fluid", kGroupNames[0], counts[0], fluid),
-                 xdmfGrid("Boundary", kGroupNames[1], counts[1], boundary ? *boundary : fluid)});
+                {xdmfGrid("Fluid", kGroupNames[0], counts[0], fluid, header, frame),
+                 xdmfGrid("Boundary", kGroupNames[1], counts[1], boundary ? *boundary : fluid, header, frame)});
+      // The run's temporal collection (snapshots.xmf), for snapshot_NNNN.h5 files only.
+      const int index = snapshotIndexOf(path);
+      if (index >= 0) writeRunXdmf(slash == std::string::npos ? "." : path.substr(0, slash), index);
     } catch (const std::exception& e) {
       err = e.what();
     }

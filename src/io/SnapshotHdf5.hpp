@@ -18,12 +18,38 @@ static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 must be three packed dou
 inline const char* const kGroupNames[2] = {"/PartType0", "/PartType1"};
 /// The /Header attributes the writer sets itself (the SWIFT/GADGET ones and this solver's); the
 /// reader skips them when it collects the extra attributes, and extras may not take these names.
-inline const char* const kStandardAttrs[] = {
-    "Time", "Step", "Dimension", "SolverDimension", "NumPart_Total", "NumPart_ThisFile", "NumPart_Total_HighWord", "MassTable",
-    "BoxSize", "BoxMin", "DomainMin", "DomainSize", "CoordinateOffset", "Redshift", "Scale-factor",
-    "NumFilesPerSnapshot", "Flag_Entropy_ICs", "Flag_Sfr", "Flag_Cooling", "Flag_Feedback", "Flag_StellarAge",
-    "Flag_Metals", "Flag_DoublePrecision", "Code", "RunName", "OutputType", "Scene", "CodeVersion", "Kernel",
-    "LengthUnit", "MassUnit", "TimeUnit"};
+inline const char* const kStandardAttrs[] = {"Time",
+                                             "Step",
+                                             "Dimension",
+                                             "SolverDimension",
+                                             "NumPart_Total",
+                                             "NumPart_ThisFile",
+                                             "NumPart_Total_HighWord",
+                                             "MassTable",
+                                             "BoxSize",
+                                             "BoxMin",
+                                             "DomainMin",
+                                             "DomainSize",
+                                             "CoordinateOffset",
+                                             "Redshift",
+                                             "Scale-factor",
+                                             "NumFilesPerSnapshot",
+                                             "Flag_Entropy_ICs",
+                                             "Flag_Sfr",
+                                             "Flag_Cooling",
+                                             "Flag_Feedback",
+                                             "Flag_StellarAge",
+                                             "Flag_Metals",
+                                             "Flag_DoublePrecision",
+                                             "Code",
+                                             "RunName",
+                                             "OutputType",
+                                             "Scene",
+                                             "CodeVersion",
+                                             "Kernel",
+                                             "LengthUnit",
+                                             "MassUnit",
+                                             "TimeUnit"};
 /// SWIFT has 7 particle types (GADGET 6): NumPart_* and MassTable have this many entries.
 inline constexpr int kParticleTypes = 7;
 /// The exact solver-frame positions, written beside the shifted Coordinates only when
@@ -93,7 +119,10 @@ inline std::string quantityUnits(const SnapshotHeader& h, Quantity q) {
 struct ErrorSilencer {
   H5E_auto2_t func = nullptr;
   void* data = nullptr;
-  ErrorSilencer() { H5Eget_auto2(H5E_DEFAULT, &func, &data); H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  ErrorSilencer() {
+    H5Eget_auto2(H5E_DEFAULT, &func, &data);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
   ~ErrorSilencer() { H5Eset_auto2(H5E_DEFAULT, func, data); }
 };
 
@@ -110,7 +139,12 @@ class Handle {
   Handle(hid_t id, Closer c) : id_(id), close_(c) {}
   Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
   Handle& operator=(Handle&& o) noexcept {
-    if (this != &o) { close(); id_ = o.id_; close_ = o.close_; o.id_ = -1; }
+    if (this != &o) {
+      close();
+      id_ = o.id_;
+      close_ = o.close_;
+      o.id_ = -1;
+    }
     return *this;
   }
   ~Handle() { close(); }
@@ -139,7 +173,9 @@ struct Checker {
     if (id < 0) fail(what);
     return Handle(id, c);
   }
-  void ok(herr_t r, const std::string& what) const { if (r < 0) fail(what); }
+  void ok(herr_t r, const std::string& what) const {
+    if (r < 0) fail(what);
+  }
 };
 
 /// Every rank passes its local error ("" if none); if any rank failed, all throw the lowest failing
@@ -161,10 +197,13 @@ inline void agree(MPI_Comm comm, const std::string& localError) {
 }
 
 /// Runs f on every rank, then agrees (collectively) whether it failed anywhere.
-template <class F>
-inline void stage(MPI_Comm comm, F&& f) {
+template <class F> inline void stage(MPI_Comm comm, F&& f) {
   std::string err;
-  try { f(); } catch (const std::exception& e) { err = *e.what() ? e.what() : "unknown error"; }
+  try {
+    f();
+  } catch (const std::exception& e) {
+    err = *e.what() ? e.what() : "unknown error";
+  }
   agree(comm, err);
 }
 

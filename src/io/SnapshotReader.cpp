@@ -23,13 +23,13 @@ hssize_t attrPoints(const Checker& c, hid_t attr, const std::string& what) {
   return n;
 }
 
-void readNumAttr(const Checker& c, hid_t obj, const std::string& where, const std::string& name,
-                 hid_t mem, void* out, hssize_t n) {
+void readNumAttr(const Checker& c, hid_t obj, const std::string& where, const std::string& name, hid_t mem, void* out,
+                 hssize_t n) {
   Handle attr = openAttr(c, obj, where, name);
   const hssize_t have = attrPoints(c, attr.get(), where + "/" + name);
   if (have != n)
-    c.fail("wrong shape: attribute " + where + "/" + name + " has " + std::to_string(have) +
-           " values, expected " + std::to_string(n));
+    c.fail("wrong shape: attribute " + where + "/" + name + " has " + std::to_string(have) + " values, expected " +
+           std::to_string(n));
   c.ok(H5Aread(attr.get(), mem, out), "read attribute " + where + "/" + name);
 }
 
@@ -82,7 +82,8 @@ void readGroup(const Checker& c, hid_t file, const char* groupName, std::uint64_
     if (H5Lexists(g.get(), f.dataset.c_str(), H5P_DEFAULT) <= 0) {
       bool required = strict && f.restart;
       for (int k = 0; k < kFieldCount; ++k)
-        if (always->has(static_cast<Field>(k)) && fieldSpec(static_cast<Field>(k)).dataset == f.dataset) required = true;
+        if (always->has(static_cast<Field>(k)) && fieldSpec(static_cast<Field>(k)).dataset == f.dataset)
+          required = true;
       if (required) c.fail("missing dataset " + what + (strict ? " (this scene needs it to restart)" : ""));
       continue;
     }
@@ -113,8 +114,8 @@ void readGroup(const Checker& c, hid_t file, const char* groupName, std::uint64_
     Handle d = c.make(H5Dopen2(g.get(), kSolverCoordinates, H5P_DEFAULT), H5Dclose, "open dataset " + solver);
     Handle space = c.make(H5Dget_space(d.get()), H5Sclose, "get dataspace of " + solver);
     hsize_t dims[2] = {0, 0};
-    if (H5Sget_simple_extent_ndims(space.get()) != 2 || (H5Sget_simple_extent_dims(space.get(), dims, nullptr), dims[0] != n) ||
-        dims[1] != 3)
+    if (H5Sget_simple_extent_ndims(space.get()) != 2 ||
+        (H5Sget_simple_extent_dims(space.get(), dims, nullptr), dims[0] != n) || dims[1] != 3)
       c.fail("wrong shape: " + solver + ", expected " + std::to_string(n) + " x 3");
     c.ok(H5Dread(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.pos.data()),
          "read dataset " + solver + " (file truncated or corrupt?)");
@@ -192,8 +193,7 @@ SnapshotContents readFile(const std::string& path, const std::shared_ptr<const S
       continue;
     }
     std::vector<double> values(static_cast<std::size_t>(points));
-    if (!values.empty())
-      c.ok(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, values.data()), "read attribute /Header/" + name);
+    if (!values.empty()) c.ok(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, values.data()), "read attribute /Header/" + name);
     h.extraAttributes.emplace_back(name, std::move(values));
   }
   c.ok(g.close(), "close group /Header");
@@ -227,7 +227,11 @@ SnapshotContents readSnapshot(MPI_Comm comm, const std::string& path, const std:
   ErrorSilencer silence;
   SnapshotContents out;
   std::string err;
-  try { out = readFile(path, layout, strict); } catch (const std::exception& e) { err = e.what(); }
+  try {
+    out = readFile(path, layout, strict);
+  } catch (const std::exception& e) {
+    err = e.what();
+  }
   agree(comm, err);  // all ranks read the same file; throw everywhere if any rank failed
   return out;
 }

@@ -2,10 +2,13 @@
 #include "sph/io/Xdmf.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -31,13 +34,68 @@ std::string xmlEscape(const std::string& s) {
   return out;
 }
 
-void dataItem(std::ostream& os, const std::string& indent, const std::string& h5File,
-              const XdmfGrid& grid, const XdmfField& f) {
+void dataItem(std::ostream& os, const std::string& indent, const std::string& h5File, const XdmfGrid& grid,
+              const XdmfField& f) {
   os << indent << "<DataItem Dimensions=\"" << grid.count;
   if (f.components > 1) os << ' ' << f.components;
-  os << "\" NumberType=\"" << f.numberType << "\" Precision=\"" << f.precision
-     << "\" Format=\"HDF\">" << xmlEscape(h5File) << ':' << xmlEscape(grid.h5Group) << '/'
-     << xmlEscape(f.name) << "</DataItem>\n";
+  os << "\" NumberType=\"" << f.numberType << "\" Precision=\"" << f.precision << "\" Format=\"HDF\">"
+     << xmlEscape(h5File) << ':' << xmlEscape(grid.h5Group) << '/' << xmlEscape(f.name) << "</DataItem>\n";
+}
+
+/// The geometry: the dataset as XYZ, or (with an offset) X_Y_Z of "$0 + offset" over each column.
+void geometry(std::ostream& os, const std::string& h5File, const XdmfGrid& grid, const XdmfField& f) {
+  const bool shifted = grid.geometryOffset[0] != 0 || grid.geometryOffset[1] != 0 || grid.geometryOffset[2] != 0;
+  if (!shifted) {
+    os << "        <Geometry GeometryType=\"XYZ\">\n";
+    dataItem(os, "          ", h5File, grid, f);
+    os << "        </Geometry>\n";
+    return;
+  }
+  os << "        <Geometry GeometryType=\"X_Y_Z\">\n";
+  for (int a = 0; a < 3; ++a) {
+    const double off = grid.geometryOffset[a];
+    os << "          <DataItem ItemType=\"Function\" Function=\"$0 " << (off < 0 ? "- " : "+ ") << std::fabs(off)
+       << "\" Dimensions=\"" << grid.count << "\">\n"
+       << "            <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << grid.count << " 1\" Type=\"HyperSlab\">\n"
+       << "              <DataItem Dimensions=\"3 2\" NumberType=\"UInt\" Format=\"XML\">0 " << a << " 1 1 "
+       << grid.count << " 1</DataItem>\n";
+    dataItem(os, "              ", h5File, grid, f);
+    os << "            </DataItem>\n          </DataItem>\n";
+  }
+  os << "        </Geometry>\n";
+}
+
+/// Writes `text` to `path` via `path`.tmp renamed into place.
+void writeAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::out | std::ios::trunc);
+    if (!out) throw std::runtime_error("writeXdmf: cannot create '" + tmp + "': " + std::strerror(errno));
+    out << text;
+    out.flush();
+    if (!out) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("writeXdmf: cannot write '" + tmp + "'");
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    throw std::runtime_error("writeXdmf: cannot rename '" + tmp + "' to '" + path + "': " + why);
+  }
+}
+
+/// The index NNNN of a file name "snapshot_NNNN<suffix>", or -1.
+int indexOfName(const std::string& name, const std::string& suffix) {
+  const std::string prefix = "snapshot_";
+  if (name.size() <= prefix.size() + suffix.size() || name.compare(0, prefix.size(), prefix) != 0 ||
+      !endsWith(name, suffix))
+    return -1;
+  const std::string digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  if (digits.empty() || digits.size() > 9) return -1;
+  for (char c : digits)
+    if (c < '0' || c > '9') return -1;
+  return std::stoi(digits);
 }
 
 }  // namespace
@@ -64,16 +122,13 @@ void writeXdmf(const std::string& xmfPath, const std::string& h5FileName, double
        << "        <Time Value=\"" << time << "\"/>\n"
        << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << grid.count
        << "\" NodesPerElement=\"1\"/>\n";
+    for (const XdmfField& f : grid.fields)
+      if (f.name == grid.geometry) geometry(os, h5FileName, grid, f);
     for (const XdmfField& f : grid.fields) {
-      if (f.name != "Coordinates") continue;
-      os << "        <Geometry GeometryType=\"XYZ\">\n";
-      dataItem(os, "          ", h5FileName, grid, f);
-      os << "        </Geometry>\n";
-    }
-    for (const XdmfField& f : grid.fields) {
-      if (f.name == "Coordinates") continue;
+      if (f.name == grid.geometry || f.name == "Coordinates" || f.name == "SolverCoordinates") continue;
       os << "        <Attribute Name=\"" << xmlEscape(f.name) << "\" AttributeType=\""
          << (f.components == 3 ? "Vector" : "Scalar") << "\" Center=\"Node\">\n";
+      if (!f.units.empty()) os << "          <Information Name=\"Units\" Value=\"" << xmlEscape(f.units) << "\"/>\n";
       dataItem(os, "          ", h5FileName, grid, f);
       os << "        </Attribute>\n";
     }
@@ -81,22 +136,51 @@ void writeXdmf(const std::string& xmfPath, const std::string& h5FileName, double
   }
   os << "    </Grid>\n  </Domain>\n</Xdmf>\n";
 
-  const std::string tmp = xmfPath + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::out | std::ios::trunc);
-    if (!out) throw std::runtime_error("writeXdmf: cannot create '" + tmp + "': " + std::strerror(errno));
-    out << os.str();
-    out.flush();
-    if (!out) {
-      std::remove(tmp.c_str());
-      throw std::runtime_error("writeXdmf: cannot write '" + tmp + "'");
-    }
+  writeAtomically(xmfPath, os.str());
+}
+
+int snapshotIndexOf(const std::string& h5Path) {
+  const std::size_t slash = h5Path.find_last_of('/');
+  return indexOfName(slash == std::string::npos ? h5Path : h5Path.substr(slash + 1), ".h5");
+}
+
+int writeRunXdmf(const std::string& directory, int lastIndex) {
+  namespace fs = std::filesystem;
+  const fs::path dir = directory.empty() ? fs::path(".") : fs::path(directory);
+  std::map<int, fs::path> members;  // index order
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const int index = indexOfName(it->path().filename().string(), ".xmf");
+    if (index >= 0 && index <= lastIndex) members[index] = it->path();
   }
-  if (std::rename(tmp.c_str(), xmfPath.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(tmp.c_str());
-    throw std::runtime_error("writeXdmf: cannot rename '" + tmp + "' to '" + xmfPath + "': " + why);
+  if (ec) throw std::runtime_error("writeXdmf: cannot list '" + dir.string() + "': " + ec.message());
+  std::ostringstream os;
+  os << "<?xml version=\"1.0\" ?>\n"
+     << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+     << "<Xdmf xmlns:xi=\"http://www.w3.org/2001/XInclude\" Version=\"2.0\">\n"
+     << "  <Domain>\n"
+     << "    <Grid Name=\"Run\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  int listed = 0;
+  for (const auto& [index, path] : members) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string xml = text.str();
+    // The snapshot's spatial collection: from its first <Grid to the </Grid> before </Domain>.
+    const std::size_t first = xml.find("<Grid"), domainEnd = xml.rfind("</Domain>");
+    const std::size_t last = domainEnd == std::string::npos ? std::string::npos : xml.rfind("</Grid>", domainEnd);
+    if (!in.good() && !in.eof()) throw std::runtime_error("writeXdmf: cannot read '" + path.string() + "'");
+    if (first == std::string::npos || last == std::string::npos || last < first) continue;  // not ours: skipped
+    std::istringstream lines(xml.substr(first, last + 7 - first));
+    os << "      <!-- " << path.filename().string() << " -->\n";
+    bool firstLine = true;
+    for (std::string line; std::getline(lines, line); firstLine = false)
+      os << (firstLine ? "      " : "  ") << line << '\n';
+    ++listed;
   }
+  os << "    </Grid>\n  </Domain>\n</Xdmf>\n";
+  writeAtomically((dir / kRunXdmfName).string(), os.str());
+  return listed;
 }
 
 }  // namespace sph

@@ -12,8 +12,7 @@ namespace sph {
 namespace {
 
 // Every alternative of AnyKernel, default-constructed, in variant order.
-template <std::size_t... I>
-std::vector<AnyKernel> allKernelsImpl(std::index_sequence<I...>) {
+template <std::size_t... I> std::vector<AnyKernel> allKernelsImpl(std::index_sequence<I...>) {
   return {AnyKernel(std::in_place_index<I>)...};
 }
 std::vector<AnyKernel> allKernels() {
@@ -45,13 +44,11 @@ double kernelSupport(const AnyKernel& kernel) {
 }
 
 double kernelW(const AnyKernel& kernel, double r, double h, int dim) {
-  return std::visit(
-      [&](const auto& k) { return KernelEvaluator<std::decay_t<decltype(k)>>(dim).W(r, h); }, kernel);
+  return std::visit([&](const auto& k) { return KernelEvaluator<std::decay_t<decltype(k)>>(dim).W(r, h); }, kernel);
 }
 
 double kernelDWdr(const AnyKernel& kernel, double r, double h, int dim) {
-  return std::visit(
-      [&](const auto& k) { return KernelEvaluator<std::decay_t<decltype(k)>>(dim).dWdr(r, h); }, kernel);
+  return std::visit([&](const auto& k) { return KernelEvaluator<std::decay_t<decltype(k)>>(dim).dWdr(r, h); }, kernel);
 }
 
 double kernelGradientLength(const AnyKernel& kernel, int dim) {
@@ -67,7 +64,10 @@ double kernelGradientLength(const AnyKernel& kernel, int dim) {
         double bestSlope = slope(0.0);
         for (int i = 1; i < kPoints; ++i) {
           const double s = slope(i * dq);
-          if (s > bestSlope) { bestSlope = s; best = i; }
+          if (s > bestSlope) {
+            bestSlope = s;
+            best = i;
+          }
         }
         // Golden-section refinement on the bracket around the best scan point; |f'| is unimodal there
         // (or monotone, when the maximum sits at an end of [0, support]).
@@ -76,8 +76,19 @@ double kernelGradientLength(const AnyKernel& kernel, int dim) {
         double c = b - g * (b - a), d = a + g * (b - a);
         double sc = slope(c), sd = slope(d);
         for (int it = 0; it < 100 && b - a > 1e-15; ++it) {
-          if (sc > sd) { b = d; d = c; sd = sc; c = b - g * (b - a); sc = slope(c); }
-          else { a = c; c = d; sc = sd; d = a + g * (b - a); sd = slope(d); }
+          if (sc > sd) {
+            b = d;
+            d = c;
+            sd = sc;
+            c = b - g * (b - a);
+            sc = slope(c);
+          } else {
+            a = c;
+            c = d;
+            sc = sd;
+            d = a + g * (b - a);
+            sd = slope(d);
+          }
         }
         const double maxSlope = std::max({bestSlope, sc, sd, slope(a), slope(b)});
         return K::f(0.0, dim) / maxSlope;

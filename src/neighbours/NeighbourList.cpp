@@ -2,14 +2,14 @@
 // anchored grid, each cell ordered by global id) and the kernel-templated pair loop.
 #include "sph/neighbours/NeighbourList.hpp"
 
-#include "sph/neighbours/PairView.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+
+#include "sph/neighbours/PairView.hpp"
 
 namespace sph {
 namespace {
@@ -28,9 +28,8 @@ inline long cellCoord(double x, double origin, double size) {
 }
 
 template <class KD, class KG>
-void pairLoop(const Particles& p, const CellGrid& grid, const std::vector<long>& cellOf,
-              const CellIndexing& cells, const std::vector<std::size_t>& cellStart,
-              const std::vector<std::uint32_t>& sorted, NeighbourList& out) {
+void pairLoop(const Particles& p, const CellGrid& grid, const std::vector<long>& cellOf, const CellIndexing& cells,
+              const std::vector<std::size_t>& cellStart, const std::vector<std::uint32_t>& sorted, NeighbourList& out) {
   const int dim = grid.dimension;
   const KernelEvaluator<KD> kd(dim);
   const KernelEvaluator<KG> kg(dim);
@@ -76,16 +75,15 @@ void pairLoop(const Particles& p, const CellGrid& grid, const std::vector<long>&
 
 }  // namespace
 
-void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& grid,
-                        NeighbourList& out) {
+void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& grid, NeighbourList& out) {
   const std::size_t n = p.size();
   if (n > std::numeric_limits<std::uint32_t>::max())
     throw std::runtime_error("too many particles on one rank for 32-bit neighbour indices");
   if (!(grid.cellSize > 0)) throw std::runtime_error("cell size must be positive");
   const double hMax = p.h.empty() ? 0.0 : *std::max_element(p.h.begin(), p.h.end());
   if (grid.cellSize < kernels.support() * hMax * (1.0 - 1e-12))
-    throw std::runtime_error("cell size " + std::to_string(grid.cellSize) +
-                             " is below the kernel support " + std::to_string(kernels.support() * hMax));
+    throw std::runtime_error("cell size " + std::to_string(grid.cellSize) + " is below the kernel support " +
+                             std::to_string(kernels.support() * hMax));
   // Cell coordinates of every particle (owned and halo) on the global grid.
   std::vector<long> cellOf(3 * n, 0);
   CellIndexing cells;
@@ -104,8 +102,7 @@ void buildNeighbourList(const Particles& p, const KernelPair& kernels, const Cel
     totalCells *= static_cast<double>(cells.n[a]);
   }
   if (totalCells > 64.0 * static_cast<double>(n) + 1e6)
-    throw std::runtime_error("particles spread over " + std::to_string(totalCells) +
-                             " cells for " + std::to_string(n) +
+    throw std::runtime_error("particles spread over " + std::to_string(totalCells) + " cells for " + std::to_string(n) +
                              " particles: the smoothing length is far below the extent of the particles");
   // Counting sort into cells, then order each cell by global id.
   const std::size_t nc = cells.cellCount();
@@ -132,13 +129,14 @@ void buildNeighbourList(const Particles& p, const KernelPair& kernels, const Cel
       kernels.density, kernels.gradient);
 }
 
-void buildNeighbourListBruteForce(const Particles& p, const KernelPair& kernels, int dimension,
-                                  NeighbourList& out) {
+void buildNeighbourListBruteForce(const Particles& p, const KernelPair& kernels, int dimension, NeighbourList& out) {
   const double support = kernels.support();
   const std::size_t nOwned = p.nOwned;
   out.offset.assign(nOwned + 1, 0);
   out.selfW.resize(nOwned);
-  out.index.clear(); out.W.clear(); out.G.clear();
+  out.index.clear();
+  out.W.clear();
+  out.G.clear();
   for (std::size_t i = 0; i < nOwned; ++i) {
     out.offset[i] = out.index.size();
     out.selfW[i] = kernelW(kernels.density, 0.0, p.h[i], dimension);

@@ -86,7 +86,8 @@ CellMapDecomposition metisPartition(const CoarseGrid& grid, int ranks, const std
           if (!di && !dj && !dk) continue;
           const int ii = i + di, jj = j + dj, kk = k + dk;
           if (ii < 0 || jj < 0 || kk < 0 || ii >= grid.cells[0] || jj >= grid.cells[1] || kk >= grid.cells[2]) continue;
-          adjncy.push_back(static_cast<idx_t>((static_cast<std::size_t>(kk) * grid.cells[1] + jj) * grid.cells[0] + ii));
+          adjncy.push_back(
+              static_cast<idx_t>((static_cast<std::size_t>(kk) * grid.cells[1] + jj) * grid.cells[0] + ii));
         }
     xadj.push_back(static_cast<idx_t>(adjncy.size()));
   }
@@ -98,7 +99,8 @@ CellMapDecomposition metisPartition(const CoarseGrid& grid, int ranks, const std
   options[METIS_OPTION_CONTIG] = 1;
   const int status = METIS_PartGraphKway(&nvtxs, &ncon, xadj.data(), adjncy.data(), vwgt.data(), nullptr, nullptr,
                                          &nparts, nullptr, nullptr, options, &objval, part.data());
-  if (status != METIS_OK) throw std::runtime_error("METIS_PartGraphKway failed (status " + std::to_string(status) + ")");
+  if (status != METIS_OK)
+    throw std::runtime_error("METIS_PartGraphKway failed (status " + std::to_string(status) + ")");
   return CellMapDecomposition(grid, std::vector<int>(part.begin(), part.end()), "metis");
 }
 

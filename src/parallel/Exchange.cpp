@@ -10,8 +10,16 @@
 namespace sph {
 namespace {
 
-double idToDouble(std::uint64_t id) { double d; std::memcpy(&d, &id, sizeof d); return d; }
-std::uint64_t doubleToId(double d) { std::uint64_t id; std::memcpy(&id, &d, sizeof id); return id; }
+double idToDouble(std::uint64_t id) {
+  double d;
+  std::memcpy(&d, &id, sizeof d);
+  return d;
+}
+std::uint64_t doubleToId(double d) {
+  std::uint64_t id;
+  std::memcpy(&id, &d, sizeof id);
+  return id;
+}
 
 /// Which declared fields an exchange carries.
 enum class Carried { All, Kinematics, Thermo };
@@ -46,7 +54,9 @@ void packColumns(const Particles& p, const std::vector<std::uint32_t>& index, co
         Vec3 v = column[i];
         if (images && spec.image == ImageRule::Position) v = (*images)[k].position(v);
         else if (images && spec.image == ImageRule::Vector) v = (*images)[k].vector(v);
-        out.push_back(v.x); out.push_back(v.y); out.push_back(v.z);
+        out.push_back(v.x);
+        out.push_back(v.y);
+        out.push_back(v.z);
       } else if constexpr (std::is_same_v<T, std::uint64_t>) {
         out.push_back(idToDouble(column[i]));
       } else if constexpr (std::is_same_v<T, double>) {
@@ -113,7 +123,8 @@ void ParticleExchange::exchangeBuffers(const std::vector<std::vector<double>>& s
   seconds_ += MPI_Wtime() - t0;
   exchangeKnown(send, recvValueCounts, recv);
   recvCounts.resize(P);
-  for (std::size_t r = 0; r < P; ++r) recvCounts[r] = valuesPerParticle > 0 ? recvValueCounts[r] / valuesPerParticle : 0;
+  for (std::size_t r = 0; r < P; ++r)
+    recvCounts[r] = valuesPerParticle > 0 ? recvValueCounts[r] / valuesPerParticle : 0;
 }
 
 void ParticleExchange::exchangeKnown(const std::vector<std::vector<double>>& send, const std::vector<int>& recvValues,
@@ -287,15 +298,17 @@ void ParticleExchange::updateHaloField(const Particles& p, std::vector<double>& 
   values.resize(p.size() * c);
   std::vector<std::vector<double>> send(P);
   for (std::size_t r = 0; r < P; ++r)
-    for (std::uint32_t i : sendIndex_[r]) send[r].insert(send[r].end(), values.begin() + static_cast<long>(i * c),
-                                                         values.begin() + static_cast<long>((i + 1) * c));
+    for (std::uint32_t i : sendIndex_[r])
+      send[r].insert(send[r].end(), values.begin() + static_cast<long>(i * c),
+                     values.begin() + static_cast<long>((i + 1) * c));
   std::vector<double> recv;
   std::vector<int> expected(P);
   for (std::size_t r = 0; r < P; ++r) expected[r] = recvCount_[r] * components;
   exchangeKnown(send, expected, recv);
   if (recv.size() != p.haloCount() * c)
     throw std::logic_error("halo field update on rank " + std::to_string(rank_) + " received " +
-                           std::to_string(recv.size() / c) + " particles for a halo of " + std::to_string(p.haloCount()));
+                           std::to_string(recv.size() / c) + " particles for a halo of " +
+                           std::to_string(p.haloCount()));
   std::copy(recv.begin(), recv.end(), values.begin() + static_cast<long>(p.nOwned * c));
 }
 
@@ -318,8 +331,8 @@ void ParticleExchange::checkCensus(const Particles& p, const ParticleCensus& exp
   unsigned long long mine = p.nOwned;
   MPI_Allgather(&mine, 1, MPI_UNSIGNED_LONG_LONG, counts.data(), 1, MPI_UNSIGNED_LONG_LONG, comm_);
   std::ostringstream msg;
-  msg << "particle census failed after " << stage << " at step " << step << ": expected "
-      << expected.count << " particles, found " << now.count;
+  msg << "particle census failed after " << stage << " at step " << step << ": expected " << expected.count
+      << " particles, found " << now.count;
   if (now.count == expected.count) msg << " (same count but different ids: a particle was duplicated and another lost)";
   else msg << (now.count < expected.count ? " (particles lost)" : " (particles duplicated)");
   msg << "; owned per rank:";

@@ -13,7 +13,10 @@ SlabDecomposition SlabDecomposition::balanced(int axis, int ranks, std::vector<d
   std::vector<double> cuts;
   const std::size_t n = coordinates.size();
   for (int r = 1; r < ranks; ++r) {
-    if (n == 0) { cuts.push_back(0.0); continue; }
+    if (n == 0) {
+      cuts.push_back(0.0);
+      continue;
+    }
     std::size_t k = static_cast<std::size_t>((static_cast<double>(n) * r) / ranks);
     k = std::min(std::max<std::size_t>(k, 1), n - 1);
     // Cut midway between two neighbouring coordinates, so no particle sits on a cut.
@@ -37,7 +40,10 @@ SlabDecomposition SlabDecomposition::balanced(int axis, int ranks, const std::ve
   for (int r = 1; r < ranks; ++r) {
     const double target = total * r / ranks;
     while (k + 1 < order.size() && running + weights[order[k]] <= target) running += weights[order[k++]];
-    if (order.empty()) { cuts.push_back(0.0); continue; }
+    if (order.empty()) {
+      cuts.push_back(0.0);
+      continue;
+    }
     // Cut between two neighbouring coordinates, so no particle sits on a cut.
     const double left = coordinates[order[k > 0 ? k - 1 : 0]], right = coordinates[order[k]];
     cuts.push_back(k > 0 ? 0.5 * (left + right) : right - 1e-12 * std::max(1.0, std::fabs(right)));

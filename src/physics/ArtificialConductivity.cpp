@@ -11,8 +11,7 @@
 namespace sph {
 
 void ArtificialConductivity::declareState(StateDeclaration& state, const SceneConfig& scene) {
-  if (alpha_.size() != scene.materials.size())
-    throw std::invalid_argument("needs one conductivity alpha per material");
+  if (alpha_.size() != scene.materials.size()) throw std::invalid_argument("needs one conductivity alpha per material");
   dimension_ = scene.dimension;
   state.uses(Field::Pressure);
   state.evolves(Field::InternalEnergy, Field::PredictedInternalEnergy, Field::InternalEnergyRate);

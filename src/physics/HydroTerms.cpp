@@ -90,9 +90,9 @@ void EquationOfState::extrapolateToBoundary(PhysicsContext& ctx) const {
     if (!(weight > 0.0)) continue;  // no fluid in reach: the particle keeps the state of its own density
     // barotropic models only (the others are refused when the term is built)
     const EquationOfStateModel& eos = *materials[static_cast<std::size_t>(p.material[i])].eos;
-    p.pressure[i] = sum / weight;  // Adami et al. 2012, eq. 27 (no body force)
+    p.pressure[i] = sum / weight;                                   // Adami et al. 2012, eq. 27 (no body force)
     p.rho[i] = eos.densityOfPressure(p.pressure[i] - background_);  // their eq. 28
-    p.soundSpeed[i] = eos.soundSpeed(p.rho[i], 0.0);  // barotropic: independent of e
+    p.soundSpeed[i] = eos.soundSpeed(p.rho[i], 0.0);                // barotropic: independent of e
   }
 }
 

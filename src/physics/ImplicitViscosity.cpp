@@ -26,7 +26,8 @@ void pairWeights(const PhysicsContext& ctx, double dt, std::vector<double>& weig
       const std::uint32_t j = pair.j;
       const double muj = materials[static_cast<std::size_t>(p.material[j])].viscosity;
       // the Morris weight (G = dW/dr / r < 0, so w_ij >= 0), Morris et al. 1997, eq. 8
-      weight[pair.k] = morrisWeight(-p.mass[i] * p.mass[j] * (mui + muj) / (p.rho[i] * p.rho[j]), pair.G, pair.r2, pair.hij);
+      weight[pair.k] =
+          morrisWeight(-p.mass[i] * p.mass[j] * (mui + muj) / (p.rho[i] * p.rho[j]), pair.G, pair.r2, pair.hij);
       sum += weight[pair.k];
     });
     diagonal[i] = p.mass[i] + dt * sum;
@@ -48,8 +49,8 @@ void implicitMorrisViscosityStep(PhysicsContext& ctx, double dt, const ImplicitV
 
   // Unknowns: the 3 velocity components of every owned fluid particle. `x` holds them for owned and
   // halo particles (boundary entries: the prescribed velocity), first guess v* (after the kick).
-  std::vector<double>&x = work.x, &rhs = work.rhs, &residual = work.residual, &z = work.z,
-                     &direction = work.direction, &product = work.product;
+  std::vector<double>&x = work.x, &rhs = work.rhs, &residual = work.residual, &z = work.z, &direction = work.direction,
+  &product = work.product;
   x.assign(3 * all, 0.0);  // assign keeps the capacity: no allocation once the sizes have settled
   rhs.assign(3 * owned, 0.0);
   residual.assign(3 * owned, 0.0);
@@ -107,8 +108,9 @@ void implicitMorrisViscosityStep(PhysicsContext& ctx, double dt, const ImplicitV
   for (std::size_t c = 0; c < 3 * owned; ++c) direction[c] = z[c];  // owned boundary entries stay 0
 
   if (!std::isfinite(bNorm) || !std::isfinite(rz))  // global sums: every rank throws together
-    throw CollectiveError("the implicit viscosity solve met a non-finite right-hand side or residual "
-                          "(a zero density or a non-finite velocity in the neighbourhood)");
+    throw CollectiveError(
+        "the implicit viscosity solve met a non-finite right-hand side or residual "
+        "(a zero density or a non-finite velocity in the neighbourhood)");
   const double target = settings.tolerance * settings.tolerance * std::max(bNorm, 1e-300);
   int iteration = 0;
   while (rz > target && iteration < settings.maxIterations) {
@@ -142,8 +144,8 @@ void implicitMorrisViscosityStep(PhysicsContext& ctx, double dt, const ImplicitV
   stats.worstResidual = std::max(stats.worstResidual, relative);
   if (rz > target) {
     std::ostringstream msg;
-    msg << "the implicit viscosity solve did not converge: relative residual " << relative << " after "
-        << iteration << " conjugate-gradient iterations (laminar_viscosity.tolerance = " << settings.tolerance
+    msg << "the implicit viscosity solve did not converge: relative residual " << relative << " after " << iteration
+        << " conjugate-gradient iterations (laminar_viscosity.tolerance = " << settings.tolerance
         << ", max_iterations = " << settings.maxIterations << "); raise max_iterations or lower the step";
     throw CollectiveError(msg.str());
   }

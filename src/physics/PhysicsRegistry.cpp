@@ -1,9 +1,9 @@
 // PhysicsRegistry: the names a scene's `physics` section may enable, and the construction of
 // each term from its own parameter section.
-#include <functional>
-#include <map>
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <stdexcept>
 
 #include "sph/physics/ArtificialConductivity.hpp"
@@ -42,7 +42,9 @@ const std::map<std::string, Factory>& factories() {
          return std::make_unique<Buoyancy>(gv, ambient, materials);
        }},
       {"summation_density",
-       [](const ParamNode& p, const SceneConfig&) { return std::make_unique<SummationDensity>(p.get<bool>("boundaries", false)); }},
+       [](const ParamNode& p, const SceneConfig&) {
+         return std::make_unique<SummationDensity>(p.get<bool>("boundaries", false));
+       }},
       {"continuity_density",
        [](const ParamNode& p, const SceneConfig& scene) {
          const double delta = p.nonNegative("diffusion", 0.0);
@@ -86,8 +88,9 @@ const std::map<std::string, Factory>& factories() {
        [](const ParamNode& p, const SceneConfig& scene) {
          const std::string f = p.choice("formulation", "morris", {"morris", "strain_rate"});
          if (f == "strain_rate" && (scene.reflective[0] || scene.reflective[1] || scene.reflective[2]))
-           p.fail("formulation", "strain_rate is not supported with reflective domain edges (its tensor is not "
-                                 "mirrored into the images); use morris");
+           p.fail("formulation",
+                  "strain_rate is not supported with reflective domain edges (its tensor is not "
+                  "mirrored into the images); use morris");
          const bool extrapolate =
              p.choice("boundary_velocity", "prescribed", {"prescribed", "extrapolated"}) == "extrapolated";
          const bool implicit = p.get<bool>("implicit", false);
@@ -98,10 +101,14 @@ const std::map<std::string, Factory>& factories() {
          if (implicit && f != "morris") p.fail("implicit", "is implemented for the morris formulation only");
          if (implicit && extrapolate) p.fail("implicit", "needs boundary_velocity: prescribed");
          return std::make_unique<LaminarViscosity>(
-             f == "morris" ? LaminarViscosity::Formulation::Morris : LaminarViscosity::Formulation::StrainRate, extrapolate,
-             implicit, settings);
+             f == "morris" ? LaminarViscosity::Formulation::Morris : LaminarViscosity::Formulation::StrainRate,
+             extrapolate, implicit, settings);
        }},
-      {"xsph", [](const ParamNode& p, const SceneConfig&) { return std::make_unique<Xsph>(p.inRange("epsilon", 0.3, 0.0, 1.0), p.get<bool>("boundaries", false), p.nonNegative("shifting", 0.0)); }},
+      {"xsph",
+       [](const ParamNode& p, const SceneConfig&) {
+         return std::make_unique<Xsph>(p.inRange("epsilon", 0.3, 0.0, 1.0), p.get<bool>("boundaries", false),
+                                       p.nonNegative("shifting", 0.0));
+       }},
       {"boundary_force",
        [](const ParamNode& p, const SceneConfig&) {
          const double strength = p.positive("D");

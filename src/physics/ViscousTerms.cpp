@@ -121,7 +121,8 @@ std::string LaminarViscosity::runReport() const {
   if (!implicit_ || stats_.solves == 0) return "";
   char line[200];
   std::snprintf(line, sizeof line,
-                "implicit viscosity: %ld solves, %.1f conjugate-gradient iterations per solve (max %d), worst relative residual %.2e",
+                "implicit viscosity: %ld solves, %.1f conjugate-gradient iterations per solve (max %d), worst relative "
+                "residual %.2e",
                 stats_.solves, static_cast<double>(stats_.iterations) / static_cast<double>(stats_.solves),
                 stats_.maxIterations, stats_.worstResidual);
   return line;
@@ -185,7 +186,8 @@ void BoundaryForce::compute(PhysicsContext& ctx) {
       if (r2 < rMin_ * rMin_) {
         ++clamped_;
         if (!warned_) {
-          std::fprintf(stderr, "warning: boundary_force: fluid particle %llu is %.3g from boundary particle %llu, "
+          std::fprintf(stderr,
+                       "warning: boundary_force: fluid particle %llu is %.3g from boundary particle %llu, "
                        "below %.3g (0.1 r0); the distance is clamped there (further cases counted, not printed)\n",
                        static_cast<unsigned long long>(p.id[i]), std::sqrt(r2),
                        static_cast<unsigned long long>(p.id[j]), rMin_);

@@ -24,7 +24,9 @@ class Id {
   Id(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
   Id(const Id&) = delete;
   Id& operator=(const Id&) = delete;
-  ~Id() { if (id_ >= 0) close_(id_); }
+  ~Id() {
+    if (id_ >= 0) close_(id_);
+  }
   hid_t get() const { return id_; }
   bool ok() const { return id_ >= 0; }
 
@@ -37,13 +39,15 @@ class Id {
 struct QuietHdf5 {
   H5E_auto2_t func = nullptr;
   void* data = nullptr;
-  QuietHdf5() { H5Eget_auto2(H5E_DEFAULT, &func, &data); H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
+  QuietHdf5() {
+    H5Eget_auto2(H5E_DEFAULT, &func, &data);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
   ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func, data); }
 };
 
 /// A numeric dataset read whole: n rows of `comps` values (row-major).
-template <class T>
-struct Column {
+template <class T> struct Column {
   std::string name;  ///< the dataset name found in the file (empty: none of the accepted names)
   std::size_t n = 0, comps = 0;
   std::vector<T> values;
@@ -101,8 +105,8 @@ std::string resolvePath(const std::string& given, const std::string& sceneFile) 
 }
 
 template <class T>
-void IcFileReader::read(hid_t group, const std::string& groupName, const std::vector<std::string>& names,
-                        hid_t memType, Column<T>& out) const {
+void IcFileReader::read(hid_t group, const std::string& groupName, const std::vector<std::string>& names, hid_t memType,
+                        Column<T>& out) const {
   for (const std::string& name : names) {
     if (H5Lexists(group, name.c_str(), H5P_DEFAULT) <= 0) continue;
     const std::string what = groupName + "/" + name;
@@ -110,7 +114,8 @@ void IcFileReader::read(hid_t group, const std::string& groupName, const std::ve
     if (!d.ok()) fail("file", "cannot open dataset " + what + " (is it a dataset?)");
     Id space(H5Dget_space(d.get()), H5Sclose);
     const int rank = space.ok() ? H5Sget_simple_extent_ndims(space.get()) : -1;
-    if (rank < 1 || rank > 2) fail("file", "dataset " + what + " must be N or N x k values (rank " + std::to_string(rank) + ")");
+    if (rank < 1 || rank > 2)
+      fail("file", "dataset " + what + " must be N or N x k values (rank " + std::to_string(rank) + ")");
     hsize_t dims[2] = {0, 1};
     H5Sget_simple_extent_dims(space.get(), dims, nullptr);
     Id type(H5Dget_type(d.get()), H5Tclose);
@@ -160,15 +165,22 @@ RawGroup IcFileReader::readGroup(hid_t file, const std::string& groupName, bool 
   auto sameCount = [&](const auto& c, bool scalar) {
     if (!c.present()) return;
     if (c.n != g.n)
-      fail("file", g.name + "/" + c.name + " holds " + std::to_string(c.n) + " rows, but " + g.name +
-                       "/Coordinates " + std::to_string(g.n));
+      fail("file", g.name + "/" + c.name + " holds " + std::to_string(c.n) + " rows, but " + g.name + "/Coordinates " +
+                       std::to_string(g.n));
     if (scalar && c.comps != 1) fail("file", g.name + "/" + c.name + " must hold one value per particle");
   };
-  sameCount(g.vel, false); sameCount(g.mass, true); sameCount(g.rho, true); sameCount(g.h, true);
-  sameCount(g.u, true); sameCount(g.material, true); sameCount(g.ids, true);
+  sameCount(g.vel, false);
+  sameCount(g.mass, true);
+  sameCount(g.rho, true);
+  sameCount(g.h, true);
+  sameCount(g.u, true);
+  sameCount(g.material, true);
+  sameCount(g.ids, true);
   if (!g.mass.present()) {
     // GADGET: equal masses of a particle type may be given by Header/MassTable instead of a dataset.
-    const double m = partType >= 0 && static_cast<std::size_t>(partType) < massTable.size() ? massTable[static_cast<std::size_t>(partType)] : 0.0;
+    const double m = partType >= 0 && static_cast<std::size_t>(partType) < massTable.size()
+                         ? massTable[static_cast<std::size_t>(partType)]
+                         : 0.0;
     if (!(m > 0)) fail("file", "missing dataset " + g.name + "/Masses (and no positive Header/MassTable entry)");
     g.mass.name = "Header/MassTable";
     g.mass.n = g.n;
@@ -203,8 +215,9 @@ InitialParticles IcFileReader::build() {
   const std::string hFrom = s_.choice("smoothing_length", "auto", {"auto", "file", "scene"});
   const bool variableH = scene_.smoothing.mode == SmoothingLengthConfig::Mode::Variable;
   if (hFrom == "file" && !variableH)
-    s_.fail("smoothing_length", "is 'file', but the scene's smoothing length is constant "
-                                "(smoothing_length.mode: constant sets h for every particle)");
+    s_.fail("smoothing_length",
+            "is 'file', but the scene's smoothing length is constant "
+            "(smoothing_length.mode: constant sets h for every particle)");
   auto materialKey = [&](const char* key) {
     if (!s_.has(key)) return -1;
     const std::string name = s_.get<std::string>(key);
@@ -219,8 +232,7 @@ InitialParticles IcFileReader::build() {
   const std::vector<double> velocity = s_.vector("velocity", d, std::vector<double>(d, 0.0));
   const std::vector<double> shift = s_.vector("shift", d, std::vector<double>(d, 0.0));
 
-  if (!std::ifstream(path_, std::ios::binary).good())
-    fail("file", "cannot open (no such file, or not readable)");
+  if (!std::ifstream(path_, std::ios::binary).good()) fail("file", "cannot open (no such file, or not readable)");
   QuietHdf5 quiet;
   if (H5Fis_hdf5(path_.c_str()) <= 0) fail("file", "is not an HDF5 file");
   Id file(H5Fopen(path_.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
@@ -253,14 +265,18 @@ InitialParticles IcFileReader::build() {
       const int boundaryType = boundaryGroup == "PartType1" ? 1 : boundaryGroup == "PartType0" ? 0 : -1;
       groups.push_back(readGroup(file.get(), boundaryGroup, true, massTable, boundaryType));
     } else if (s_.has("boundary_group")) {
-      fail("boundary_group", "has no group /" + boundaryGroup + " (give boundary_group: none to read no boundary particles)");
+      fail("boundary_group",
+           "has no group /" + boundaryGroup + " (give boundary_group: none to read no boundary particles)");
     }
   }
 
   // Every row, in the order the solver will number the particles: by ParticleIDs when every group
   // has them and they are distinct (a snapshot of ours gets its ids back), else fluid then boundary
   // in file order.
-  struct Row { std::size_t group, index; std::uint64_t id; };
+  struct Row {
+    std::size_t group, index;
+    std::uint64_t id;
+  };
   std::vector<Row> rows;
   bool byIds = true;
   for (std::size_t gi = 0; gi < groups.size(); ++gi) {
@@ -271,10 +287,14 @@ InitialParticles IcFileReader::build() {
   if (byIds) {
     std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.id < b.id; });
     for (std::size_t r = 1; r < rows.size(); ++r)
-      if (rows[r].id == rows[r - 1].id) { byIds = false; break; }
+      if (rows[r].id == rows[r - 1].id) {
+        byIds = false;
+        break;
+      }
     if (!byIds)
-      std::stable_sort(rows.begin(), rows.end(),
-                       [](const Row& a, const Row& b) { return a.group != b.group ? a.group < b.group : a.index < b.index; });
+      std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+        return a.group != b.group ? a.group < b.group : a.index < b.index;
+      });
   }
 
   InitialParticles out;
@@ -293,7 +313,8 @@ InitialParticles IcFileReader::build() {
     }
     for (std::size_t a = d; a < g.pos.comps; ++a)
       if (x[static_cast<int>(a)] != 0.0)
-        fail("file", who + " has coordinate " + std::string(1, "xyz"[a]) + " = " + std::to_string(x[static_cast<int>(a)]) +
+        fail("file", who + " has coordinate " + std::string(1, "xyz"[a]) + " = " +
+                         std::to_string(x[static_cast<int>(a)]) +
                          " (after undoing the header's shift), but the scene is " + std::to_string(dim) +
                          "D (unused components must be 0): a " + std::to_string(a + 1) + "D file?");
     for (std::size_t a = 0; a < d; ++a) x[static_cast<int>(a)] += shift[a];
@@ -302,7 +323,8 @@ InitialParticles IcFileReader::build() {
       const double xa = x[static_cast<int>(a)];
       if (!std::isfinite(xa) || xa < lo || xa > hi || (scene_.periodic[a] && xa >= hi))
         fail("file", who + " at " + vecText(x, dim) + " lies outside the domain " + vecText(scene_.domainMin, dim) +
-                         " to " + vecText(scene_.domainMax, dim) + " (after undoing the header's shift and adding the key shift)");
+                         " to " + vecText(scene_.domainMax, dim) +
+                         " (after undoing the header's shift and adding the key shift)");
     }
     if (g.vel.present()) {
       for (std::size_t a = 0; a < g.vel.comps; ++a) {
@@ -323,12 +345,15 @@ InitialParticles IcFileReader::build() {
     if (mat < 0) {
       const char* key = g.boundary ? "boundary_material" : "material";
       if (!g.material.present())
-        s_.fail(key, "file '" + path_ + "': " + g.name + " has no MaterialIDs: give " + key + " (a material name of the scene)");
+        s_.fail(key, "file '" + path_ + "': " + g.name + " has no MaterialIDs: give " + key +
+                         " (a material name of the scene)");
       const std::int64_t id = g.material.at(k);
       if (id < 0 || static_cast<std::size_t>(id) >= nMaterials)
-        s_.fail(key, "file '" + path_ + "': " + who + " has MaterialIDs " + std::to_string(id) + ", which indexes no material "
-                     "of the scene (it has " + std::to_string(nMaterials) + ", numbered from 0); give " + key +
-                     " to set the material of every particle");
+        s_.fail(key, "file '" + path_ + "': " + who + " has MaterialIDs " + std::to_string(id) +
+                         ", which indexes no material "
+                         "of the scene (it has " +
+                         std::to_string(nMaterials) + ", numbered from 0); give " + key +
+                         " to set the material of every particle");
       mat = static_cast<int>(id);
     }
     const MaterialConfig& material = scene_.materials[static_cast<std::size_t>(mat)];
@@ -337,7 +362,8 @@ InitialParticles IcFileReader::build() {
     if (g.h.present()) {
       hFile = g.h.at(k);
       if (!(hFile > 0) || !std::isfinite(hFile))
-        fail("file", who + ": " + g.name + "/" + g.h.name + " = " + std::to_string(hFile) + " is not a positive length");
+        fail("file",
+             who + ": " + g.name + "/" + g.h.name + " = " + std::to_string(hFile) + " is not a positive length");
     }
     double rho = 0.0;
     const bool rhoFromFile = densityFrom == "file" || (densityFrom == "auto" && g.rho.present());
@@ -345,7 +371,8 @@ InitialParticles IcFileReader::build() {
       if (!g.rho.present()) fail("density", "is 'file', but " + g.name + " has no Densities");
       rho = g.rho.at(k);
       if (!(rho > 0) || !std::isfinite(rho))
-        fail("file", who + ": " + g.name + "/" + g.rho.name + " = " + std::to_string(rho) + " is not a positive density");
+        fail("file",
+             who + ": " + g.name + "/" + g.rho.name + " = " + std::to_string(rho) + " is not a positive density");
     } else {
       if (!g.h.present())
         fail("density", (densityFrom == "auto" ? std::string("") : "is 'smoothing_length', but ") + g.name +
@@ -356,16 +383,18 @@ InitialParticles IcFileReader::build() {
     if (g.u.present()) {
       e = g.u.at(k);
       if (!(e >= 0) || !std::isfinite(e))
-        fail("file", who + ": " + g.name + "/" + g.u.name + " = " + std::to_string(e) + " is not a non-negative energy");
+        fail("file",
+             who + ": " + g.name + "/" + g.u.name + " = " + std::to_string(e) + " is not a non-negative energy");
     } else if (!g.boundary && material.eos->usesInternalEnergy() && !energyGiven) {
       s_.fail("internal_energy", "file '" + path_ + "': " + g.name + " has no InternalEnergies and material '" +
                                      material.name + "' needs one: give internal_energy");
     }
     if (!g.boundary && material.eos->usesInternalEnergy() && !(e > 0))
-      fail(g.u.present() ? "file" : "internal_energy",
-           who + " has internal energy " + std::to_string(e) + ": material '" + material.name + "' needs a positive one");
+      fail(g.u.present() ? "file" : "internal_energy", who + " has internal energy " + std::to_string(e) +
+                                                           ": material '" + material.name + "' needs a positive one");
     out.add(x, v, m, rho, e, mat, g.boundary);
-    if (hFrom == "file" && !g.h.present()) fail("smoothing_length", "is 'file', but " + g.name + " has no SmoothingLengths");
+    if (hFrom == "file" && !g.h.present())
+      fail("smoothing_length", "is 'file', but " + g.name + " has no SmoothingLengths");
     // The file's h is the initial h of a variable-h scene unless the scene sets one (smoothing_length.initial).
     const bool useFileH = hFrom == "file" || (hFrom == "auto" && variableH && scene_.smoothing.value == 0.0);
     if (useFileH && g.h.present()) out.h.back() = hFile;

@@ -10,8 +10,14 @@ namespace sph {
 
 void InitialParticles::add(const Vec3& x, const Vec3& v, double m, double density, double energy, int mat,
                            bool boundary) {
-  pos.push_back(x); vel.push_back(v); mass.push_back(m); rho.push_back(density); u.push_back(energy); h.push_back(0.0);
-  material.push_back(mat); isBoundary.push_back(boundary ? 1 : 0);
+  pos.push_back(x);
+  vel.push_back(v);
+  mass.push_back(m);
+  rho.push_back(density);
+  u.push_back(energy);
+  h.push_back(0.0);
+  material.push_back(mat);
+  isBoundary.push_back(boundary ? 1 : 0);
 }
 
 namespace {
@@ -137,8 +143,8 @@ InitialParticles buildLattices(const ParamNode& section, const SceneConfig& scen
     if (mat < 0) lat.fail("material", "names no material of the scene ('" + matName + "')");
     const auto lo = lat.vector("min", d);
     const auto hi = lat.vector("max", d);
-    std::vector<double> dx = lat.isSequence("spacing") ? lat.vector("spacing", d)
-                                                       : std::vector<double>(d, lat.positive("spacing"));
+    std::vector<double> dx =
+        lat.isSequence("spacing") ? lat.vector("spacing", d) : std::vector<double>(d, lat.positive("spacing"));
     for (std::size_t a = 0; a < d; ++a) {
       if (!(dx[a] > 0)) lat.fail("spacing", "must be positive along every axis");
       if (!(hi[a] > lo[a])) lat.fail("max", "must exceed min along every axis");

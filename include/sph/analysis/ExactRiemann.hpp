@@ -69,9 +69,8 @@ struct L1Errors {
 /// a particle estimate of (1/L) * integral |f - f_exact| dx over the window. All vectors must have
 /// the same length (std::invalid_argument otherwise); throws std::invalid_argument too if no
 /// particle lies in the window or a particle in it has non-positive density or mass.
-L1Errors sodL1Errors(const std::vector<double>& x, const std::vector<double>& mass,
-                     const std::vector<double>& rho, const std::vector<double>& u,
-                     const std::vector<double>& p, const std::vector<double>& e,
+L1Errors sodL1Errors(const std::vector<double>& x, const std::vector<double>& mass, const std::vector<double>& rho,
+                     const std::vector<double>& u, const std::vector<double>& p, const std::vector<double>& e,
                      const ExactRiemannSolver& exact, double t, double xmin, double xmax);
 
 }  // namespace sph

@@ -39,8 +39,16 @@ inline constexpr int kFieldCount = static_cast<int>(Field::Count);
 enum class ValueType { U64, F64, I32, U8 };
 /// The physical quantity of a field, from which its unit string follows (UnitSystem).
 enum class Quantity {
-  Dimensionless, Length, Mass, Velocity, Acceleration, Density, Pressure, SpecificEnergy,
-  SpecificEnergyRate, DensityRate
+  Dimensionless,
+  Length,
+  Mass,
+  Velocity,
+  Acceleration,
+  Density,
+  Pressure,
+  SpecificEnergy,
+  SpecificEnergyRate,
+  DensityRate
 };
 /// When the halo carries a field: never, with the positions when the halo is built (what the
 /// density stage reads), or refreshed after the density and equation-of-state stages (before Force).
@@ -54,9 +62,9 @@ struct FieldSpec {
   int components = 1;  ///< 1 or 3
   Quantity quantity = Quantity::Dimensionless;
   HaloGroup halo = HaloGroup::None;
-  bool migrates = true;       ///< travels with a particle that changes rank
-  std::string dataset;        ///< snapshot dataset name (/PartTypeN/<dataset>); empty: not written
-  bool restart = false;       ///< read back from the snapshot on a restart (needs a dataset)
+  bool migrates = true;  ///< travels with a particle that changes rank
+  std::string dataset;   ///< snapshot dataset name (/PartTypeN/<dataset>); empty: not written
+  bool restart = false;  ///< read back from the snapshot on a restart (needs a dataset)
   ImageRule image = ImageRule::Scalar;
   bool reversedOnReflection = false;  ///< normal component reversed when a particle is reflected at an edge
 };

@@ -18,24 +18,24 @@ namespace sph {
 /// internal energy u [J/kg], h [m], accel [m/s^2], dudt [J/(kg s)]. A field the layout does not
 /// hold has no entries (size 0).
 struct Particles {
-  std::vector<std::uint64_t> id;    ///< global id, unique over all ranks, stable for the run
-  std::vector<Vec3> pos;            ///< position x
-  std::vector<Vec3> vel;            ///< velocity v (at the full step)
-  std::vector<Vec3> velPred;        ///< velocity used by velocity-dependent terms (predicted to the force time)
-  std::vector<double> mass;         ///< particle mass m
-  std::vector<double> rho;          ///< density
-  std::vector<double> pressure;     ///< pressure p
-  std::vector<double> soundSpeed;   ///< sound speed c
-  std::vector<double> u;            ///< specific internal energy e
-  std::vector<double> uPred;        ///< internal energy at the force time
-  std::vector<double> h;            ///< smoothing length
-  std::vector<Vec3> accel;          ///< dv/dt
-  std::vector<double> dudt;         ///< de/dt
-  std::vector<double> drhodt;       ///< d rho/dt (continuity density)
-  std::vector<double> rhoHalf;      ///< density at the half step (continuity density)
-  std::vector<Vec3> xsphVel;        ///< drift velocity correction (XSPH, shifting; Monaghan 1989)
-  std::vector<std::int32_t> material;  ///< material index into the scene's material list
-  std::vector<std::uint8_t> isBoundary;  ///< 1 for boundary (virtual) particles: never moved, velocity prescribed
+  std::vector<std::uint64_t> id;           ///< global id, unique over all ranks, stable for the run
+  std::vector<Vec3> pos;                   ///< position x
+  std::vector<Vec3> vel;                   ///< velocity v (at the full step)
+  std::vector<Vec3> velPred;               ///< velocity used by velocity-dependent terms (predicted to the force time)
+  std::vector<double> mass;                ///< particle mass m
+  std::vector<double> rho;                 ///< density
+  std::vector<double> pressure;            ///< pressure p
+  std::vector<double> soundSpeed;          ///< sound speed c
+  std::vector<double> u;                   ///< specific internal energy e
+  std::vector<double> uPred;               ///< internal energy at the force time
+  std::vector<double> h;                   ///< smoothing length
+  std::vector<Vec3> accel;                 ///< dv/dt
+  std::vector<double> dudt;                ///< de/dt
+  std::vector<double> drhodt;              ///< d rho/dt (continuity density)
+  std::vector<double> rhoHalf;             ///< density at the half step (continuity density)
+  std::vector<Vec3> xsphVel;               ///< drift velocity correction (XSPH, shifting; Monaghan 1989)
+  std::vector<std::int32_t> material;      ///< material index into the scene's material list
+  std::vector<std::uint8_t> isBoundary;    ///< 1 for boundary (virtual) particles: never moved, velocity prescribed
   std::vector<std::vector<double>> extra;  ///< term-declared fields (layout().extras), components per particle each
 
   std::size_t nOwned = 0;  ///< particles [0, nOwned) are owned by this rank, [nOwned, size()) are halo
@@ -69,8 +69,7 @@ struct Particles {
 };
 
 /// The storage of core field `f` (as its typed vector) passed to `visit(std::vector<T>&)`.
-template <class P, class F>
-void visitCoreField(P& p, Field f, F&& visit) {
+template <class P, class F> void visitCoreField(P& p, Field f, F&& visit) {
   switch (f) {
     case Field::Id: visit(p.id); break;
     case Field::Position: visit(p.pos); break;
@@ -97,8 +96,7 @@ void visitCoreField(P& p, Field f, F&& visit) {
 /// Calls visit(spec, column) for every field the layout of `p` holds, core fields first (in Field
 /// order), then extras; column is the typed std::vector (std::vector<double> for extras, with
 /// spec.components values per particle). Dispatch happens once per field, never per particle.
-template <class P, class F>
-void forEachColumn(P& p, F&& visit) {
+template <class P, class F> void forEachColumn(P& p, F&& visit) {
   for (int k = 0; k < kFieldCount; ++k) {
     const Field f = static_cast<Field>(k);
     if (!p.has(f)) continue;

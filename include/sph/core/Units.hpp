@@ -18,21 +18,28 @@ struct UnitName {
 
 /// The names a scene's `units` section accepts (README, 'units').
 inline const std::vector<UnitName>& knownLengthUnits() {
-  static const std::vector<UnitName> u = {
-      {"m", 1e2},       {"cm", 1.0},        {"mm", 1e-1},          {"um", 1e-4},          {"nm", 1e-7},
-      {"km", 1e5},      {"R_earth", 6.3781e8}, {"AU", 1.495978707e13}, {"pc", 3.0856775814913673e18},
-      {"kpc", 3.0856775814913673e21}, {"Mpc", 3.0856775814913673e24}};
+  static const std::vector<UnitName> u = {{"m", 1e2},
+                                          {"cm", 1.0},
+                                          {"mm", 1e-1},
+                                          {"um", 1e-4},
+                                          {"nm", 1e-7},
+                                          {"km", 1e5},
+                                          {"R_earth", 6.3781e8},
+                                          {"AU", 1.495978707e13},
+                                          {"pc", 3.0856775814913673e18},
+                                          {"kpc", 3.0856775814913673e21},
+                                          {"Mpc", 3.0856775814913673e24}};
   return u;
 }
 inline const std::vector<UnitName>& knownMassUnits() {
-  static const std::vector<UnitName> u = {{"kg", 1e3},          {"g", 1.0},          {"mg", 1e-3},
-                                          {"t", 1e6},           {"M_earth", 5.9722e27}, {"M_sun", 1.98841e33}};
+  static const std::vector<UnitName> u = {
+      {"kg", 1e3}, {"g", 1.0}, {"mg", 1e-3}, {"t", 1e6}, {"M_earth", 5.9722e27}, {"M_sun", 1.98841e33}};
   return u;
 }
 inline const std::vector<UnitName>& knownTimeUnits() {
-  static const std::vector<UnitName> u = {{"s", 1.0},     {"ms", 1e-3},  {"us", 1e-6},        {"ns", 1e-9},
-                                          {"min", 60.0},  {"h", 3600.0}, {"d", 86400.0},
-                                          {"yr", 3.15576e7}, {"Myr", 3.15576e13}, {"Gyr", 3.15576e16}};
+  static const std::vector<UnitName> u = {{"s", 1.0},          {"ms", 1e-3},       {"us", 1e-6},   {"ns", 1e-9},
+                                          {"min", 60.0},       {"h", 3600.0},      {"d", 86400.0}, {"yr", 3.15576e7},
+                                          {"Myr", 3.15576e13}, {"Gyr", 3.15576e16}};
   return u;
 }
 
@@ -78,7 +85,10 @@ struct UnitSystem {
     int denParts = 0;
     for (const auto& [unit, n] : parts) {
       if (n > 0) num += (num.empty() ? "" : " ") + power(*unit, n);
-      if (n < 0) { den += (den.empty() ? "" : " ") + power(*unit, -n); ++denParts; }
+      if (n < 0) {
+        den += (den.empty() ? "" : " ") + power(*unit, -n);
+        ++denParts;
+      }
     }
     if (num.empty() && den.empty()) return "dimensionless";
     if (den.empty()) return num;

@@ -5,14 +5,14 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
-#include "sph/core/Errors.hpp"
-
 #include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "sph/core/Errors.hpp"
 
 namespace sph {
 
@@ -82,12 +82,12 @@ class ParamNode {
   bool isSequence(const std::string& key) const;
   bool isScalar(const std::string& key) const;
 
-  ParamNode child(const std::string& key) const;   ///< a required map or sequence
+  ParamNode child(const std::string& key) const;  ///< a required map or sequence
   /// An optional map: the child map, or an empty one when the key is absent or has no value.
   ParamNode section(const std::string& key) const;
-  std::size_t sequenceSize() const;                ///< for a sequence node
-  ParamNode element(std::size_t index) const;      ///< entry of a sequence node
-  std::vector<std::string> keys() const;           ///< keys of a map node
+  std::size_t sequenceSize() const;            ///< for a sequence node
+  ParamNode element(std::size_t index) const;  ///< entry of a sequence node
+  std::vector<std::string> keys() const;       ///< keys of a map node
 
   template <class T> T get(const std::string& key) const;  ///< required scalar
   template <class T> T get(const std::string& key, const T& fallback) const;
@@ -100,8 +100,7 @@ class ParamNode {
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed) const;
   std::vector<double> vector(const std::string& key, std::size_t expected) const;
-  std::vector<double> vector(const std::string& key, std::size_t expected,
-                             const std::vector<double>& fallback) const;
+  std::vector<double> vector(const std::string& key, std::size_t expected, const std::vector<double>& fallback) const;
   std::vector<std::string> stringList(const std::string& key) const;
 
   /// Raise a SceneError about `key` of this node with the file and line.

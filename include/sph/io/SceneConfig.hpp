@@ -17,8 +17,8 @@ namespace sph {
 struct MaterialConfig {
   std::string name;
   EquationOfStateModelPtr eos;  ///< the material's equation of state (include/sph/eos/Eos.hpp)
-  double restDensity = 0.0;  ///< rest density rho_0 [mass/length^d] (Tait EOS, boundary particles, buoyancy)
-  double viscosity = 0.0;    ///< dynamic viscosity mu [pressure x time]
+  double restDensity = 0.0;     ///< rest density rho_0 [mass/length^d] (Tait EOS, boundary particles, buoyancy)
+  double viscosity = 0.0;       ///< dynamic viscosity mu [pressure x time]
 };
 
 struct SmoothingLengthConfig {
@@ -29,24 +29,26 @@ struct SmoothingLengthConfig {
 
 struct TimeConfig {
   enum class Mode { Fixed, Adaptive } mode = Mode::Adaptive;
-  double end = 0.0;          ///< end time [time]
-  double dt = 0.0;           ///< fixed step [time] (fixed mode) or first step bound (adaptive, 0 = none)
-  double courant = 0.3;      ///< safety factor of the adaptive step on the stability limit
-  double dtMin = 0.0;        ///< floor below which the run stops as collapsed [time]
-  long maxSteps = 100000000; ///< hard cap on steps
+  double end = 0.0;               ///< end time [time]
+  double dt = 0.0;                ///< fixed step [time] (fixed mode) or first step bound (adaptive, 0 = none)
+  double courant = 0.3;           ///< safety factor of the adaptive step on the stability limit
+  double dtMin = 0.0;             ///< floor below which the run stops as collapsed [time]
+  long maxSteps = 100000000;      ///< hard cap on steps
   double progressSeconds = 10.0;  ///< print progress every this many seconds of wall clock (0: every step)
-  long progressEvery = 0;    ///< also print progress every this many steps (0: by wall clock only)
-  double steadyTolerance = 0.0;  ///< stop when the relative change of the velocity field over a window is below this (0: off)
-  long steadyEvery = 0;          ///< the window, in steps
-  int steadyCells = 20;          ///< the velocity field is the mass-weighted mean velocity on this many cells per axis
-  long steadySampleEvery = 0;    ///< >0: compare window means of the field sampled every this many steps (0: instantaneous fields)
+  long progressEvery = 0;         ///< also print progress every this many steps (0: by wall clock only)
+  double steadyTolerance =
+      0.0;               ///< stop when the relative change of the velocity field over a window is below this (0: off)
+  long steadyEvery = 0;  ///< the window, in steps
+  int steadyCells = 20;  ///< the velocity field is the mass-weighted mean velocity on this many cells per axis
+  long steadySampleEvery =
+      0;  ///< >0: compare window means of the field sampled every this many steps (0: instantaneous fields)
 };
 
 struct OutputConfig {
   std::string directory = "output";
-  double everyTime = 0.0;   ///< snapshot cadence in time (0: only initial and final)
-  long everySteps = 0;      ///< snapshot cadence in steps (0: not by steps)
-  bool initial = true;      ///< write the initial state
+  double everyTime = 0.0;     ///< snapshot cadence in time (0: only initial and final)
+  long everySteps = 0;        ///< snapshot cadence in steps (0: not by steps)
+  bool initial = true;        ///< write the initial state
   bool lastGoodState = true;  ///< keep a copy of the state before each step, written if the step fails
 };
 

@@ -38,8 +38,8 @@ struct SnapshotHeader {
 /// path + ".tmp" and renamed to path by rank 0 after it is closed, then rank 0 writes the XDMF file
 /// beside it (xdmfPathFor(path)). boundary may be nullptr or empty over all ranks: then /PartType1
 /// is omitted. Throws std::runtime_error (on every rank) naming the file and the failing operation.
-void writeSnapshot(MPI_Comm comm, const std::string& path, const SnapshotHeader& header,
-                   const Particles& fluid, const Particles* boundary);
+void writeSnapshot(MPI_Comm comm, const std::string& path, const SnapshotHeader& header, const Particles& fluid,
+                   const Particles* boundary);
 
 struct SnapshotContents {
   SnapshotHeader header;

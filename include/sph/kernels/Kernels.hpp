@@ -59,12 +59,18 @@ struct CubicSplineKernel {
   }
   static double f(double q, int /*dim*/) {
     if (q < 1.0) return 2.0 / 3.0 - q * q + 0.5 * q * q * q;
-    if (q < 2.0) { const double t = 2.0 - q; return t * t * t / 6.0; }
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return t * t * t / 6.0;
+    }
     return 0.0;
   }
   static double dfdq(double q, int /*dim*/) {
     if (q < 1.0) return -2.0 * q + 1.5 * q * q;
-    if (q < 2.0) { const double t = 2.0 - q; return -0.5 * t * t; }
+    if (q < 2.0) {
+      const double t = 2.0 - q;
+      return -0.5 * t * t;
+    }
     return 0.0;
   }
 };
@@ -168,8 +174,7 @@ std::vector<std::string> kernelNames();
 double kernelSupport(const AnyKernel& kernel);  // kappa: W = 0 for r >= kappa h
 
 // Fast evaluator for hot loops: no virtual calls, everything inline; sigma is computed once.
-template <class K>
-struct KernelEvaluator {
+template <class K> struct KernelEvaluator {
   explicit KernelEvaluator(int d) : dim(d), sigma(K::sigma(d)) {}
   int dim;
   double sigma;
@@ -198,7 +203,7 @@ double kernelGradientLength(const AnyKernel& kernel, int dim);
 struct KernelPair {
   AnyKernel density;
   AnyKernel gradient;
-  double support() const;       // the larger of the two supports
+  double support() const;        // the larger of the two supports
   std::string describe() const;  // "cubic_spline" if both agree, else "cubic_spline/quartic"
 };
 

@@ -16,11 +16,11 @@ namespace sph {
 /// G_ij = (dW_gradient/dr)(r_ij, h_ij) / r_ij, so grad_i W_ij = G_ij (x_i - x_j). The particle itself
 /// is not in its list; its self-contribution W(0, h_i) is in selfW.
 struct NeighbourList {
-  std::vector<std::size_t> offset;  ///< size nOwned + 1; neighbours of i are [offset[i], offset[i+1])
-  std::vector<std::uint32_t> index; ///< local index j (owned or halo)
-  std::vector<double> W;            ///< density-kernel value W_ij
-  std::vector<double> G;            ///< gradient factor G_ij
-  std::vector<double> selfW;        ///< W_density(0, h_i), size nOwned
+  std::vector<std::size_t> offset;   ///< size nOwned + 1; neighbours of i are [offset[i], offset[i+1])
+  std::vector<std::uint32_t> index;  ///< local index j (owned or halo)
+  std::vector<double> W;             ///< density-kernel value W_ij
+  std::vector<double> G;             ///< gradient factor G_ij
+  std::vector<double> selfW;         ///< W_density(0, h_i), size nOwned
   std::size_t pairCount() const { return index.size(); }
 };
 
@@ -34,12 +34,10 @@ struct CellGrid {
 /// Build the neighbour lists of the owned particles of `p` (owned + halo positions and h are read).
 /// Neighbours are all j != i with r_ij < support * h_ij. The grid cell size must be at least
 /// support * max(h). Dispatches on the kernel pair once, then runs a kernel-specific loop.
-void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& grid,
-                        NeighbourList& out);
+void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& grid, NeighbourList& out);
 
 /// Reference implementation by brute force over all pairs (for tests): same content, same order
 /// within each particle after sorting by global id.
-void buildNeighbourListBruteForce(const Particles& p, const KernelPair& kernels, int dimension,
-                                  NeighbourList& out);
+void buildNeighbourListBruteForce(const Particles& p, const KernelPair& kernels, int dimension, NeighbourList& out);
 
 }  // namespace sph

@@ -57,8 +57,7 @@ inline void forEachNeighbour(const Particles& p, const NeighbourList& nl, std::s
 
 /// The Shepard sums over the fluid neighbours of i: sum_f value_f W_if and sum_f W_if (Adami, Hu
 /// & Adams 2012, J. Comput. Phys. 231:7057, eqs. 22 and 27); the mean is sum / weight when weight > 0.
-template <class T>
-struct ShepardSum {
+template <class T> struct ShepardSum {
   T sum{};
   double weight = 0.0;
 };

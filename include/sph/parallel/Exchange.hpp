@@ -97,10 +97,10 @@ class ParticleExchange {
  private:
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
-  std::vector<std::vector<std::uint32_t>> sendIndex_;  ///< per destination rank, owned indices
+  std::vector<std::vector<std::uint32_t>> sendIndex_;   ///< per destination rank, owned indices
   std::vector<std::vector<ImageTransform>> sendShift_;  ///< per destination rank, how each entry's image is made
   PeriodicBox box_;
-  std::vector<int> recvCount_;                         ///< per source rank, halo particles received
+  std::vector<int> recvCount_;  ///< per source rank, halo particles received
   double seconds_ = 0.0;
 
   /// Pack the halo entries' fields of `group` along the send lists, exchange, and unpack into the

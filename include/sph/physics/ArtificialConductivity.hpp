@@ -28,9 +28,9 @@ class ArtificialConductivity final : public PhysicsTerm {
   void voteTimeStep(const PhysicsContext& ctx, TimeStepVote& vote) const override;
 
  private:
-  std::vector<double> alpha_;        ///< per material
-  int rateField_ = -1;               ///< the extra field "conduction rate"
-  std::vector<double> signalMax_;    ///< per owned particle, max_j alpha_ij v_ij^u of the last compute
+  std::vector<double> alpha_;      ///< per material
+  int rateField_ = -1;             ///< the extra field "conduction rate"
+  std::vector<double> signalMax_;  ///< per owned particle, max_j alpha_ij v_ij^u of the last compute
   int dimension_ = 1;
 };
 

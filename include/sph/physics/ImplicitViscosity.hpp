@@ -10,8 +10,8 @@
 namespace sph {
 
 struct ImplicitViscositySettings {
-  double tolerance = 1e-10;   ///< relative residual (preconditioned norm) at which CG stops
-  int maxIterations = 2000;   ///< the run stops with an error if CG has not converged by then
+  double tolerance = 1e-10;  ///< relative residual (preconditioned norm) at which CG stops
+  int maxIterations = 2000;  ///< the run stops with an error if CG has not converged by then
 };
 
 /// Buffers of the solve, kept between steps so the time loop does not allocate.
@@ -21,9 +21,9 @@ struct ImplicitViscosityWorkspace {
 
 struct ImplicitViscosityStats {
   long solves = 0;
-  long iterations = 0;        ///< summed over solves
-  int maxIterations = 0;      ///< of a single solve
-  double worstResidual = 0.0; ///< largest final relative residual of a solve
+  long iterations = 0;         ///< summed over solves
+  int maxIterations = 0;       ///< of a single solve
+  double worstResidual = 0.0;  ///< largest final relative residual of a solve
 };
 
 /// Advance the owned fluid velocities over dt (the integrator calls it for half a step after each

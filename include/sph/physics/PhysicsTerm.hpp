@@ -23,7 +23,7 @@ struct PhysicsContext {
   Particles& fluid;
   const NeighbourList& neighbours;
   const SceneConfig& scene;
-  double gradientLength = 1.0; ///< kernel gradient length in units of h (time-step control)
+  double gradientLength = 1.0;  ///< kernel gradient length in units of h (time-step control)
   /// Fill the halo entries of a per-particle array (`components` values each, owned entries first)
   /// from the owning ranks: for terms that need a derived field of their neighbours.
   std::function<void(std::vector<double>& values, int components)> refreshHalo{};
@@ -36,7 +36,10 @@ struct TimeStepVote {
   double dt = std::numeric_limits<double>::infinity();
   std::string limit = "none";
   void offer(double candidate, const std::string& what) {
-    if (candidate < dt) { dt = candidate; limit = what; }
+    if (candidate < dt) {
+      dt = candidate;
+      limit = what;
+    }
   }
 };
 
