@@ -363,8 +363,8 @@ FileFrame writeHdf5(MPI_Comm comm, const std::string& file, const SnapshotHeader
   return frame;
 }
 
-/// The XDMF grid of a group, in the solver's frame: SolverCoordinates where the file has them,
-/// otherwise Coordinates + CoordinateOffset; each attribute with its Units string.
+/// The XDMF grid of a group: Coordinates (the file's frame) with the CoordinateOffset back to the
+/// solver's, each attribute with its Units string.
 XdmfGrid xdmfGrid(const char* name, const char* group, std::uint64_t count, const Particles& p, const SnapshotHeader& h,
                   const FileFrame& frame) {
   XdmfGrid g{name, group, count, {}};
@@ -375,13 +375,7 @@ XdmfGrid xdmfGrid(const char* name, const char* group, std::uint64_t count, cons
                         f.type == ValueType::I32 ? 4 : (f.type == ValueType::U8 ? 1 : 8),
                         h.units.format(quantityDimensions(f.quantity, h.dimension))});
   }
-  if (!frame.exact) {
-    g.fields.push_back(
-        {kSolverCoordinates, 3, "Float", 8, h.units.format(quantityDimensions(Quantity::Length, h.dimension))});
-    g.geometry = kSolverCoordinates;
-  } else {
-    for (int a = 0; a < 3; ++a) g.geometryOffset[a] = frame.offset[a];
-  }
+  for (int a = 0; a < 3; ++a) g.coordinateOffset[a] = frame.offset[a];
   return g;
 }
 

@@ -42,29 +42,6 @@ void dataItem(std::ostream& os, const std::string& indent, const std::string& h5
      << xmlEscape(h5File) << ':' << xmlEscape(grid.h5Group) << '/' << xmlEscape(f.name) << "</DataItem>\n";
 }
 
-/// The geometry: the dataset as XYZ, or (with an offset) X_Y_Z of "$0 + offset" over each column.
-void geometry(std::ostream& os, const std::string& h5File, const XdmfGrid& grid, const XdmfField& f) {
-  const bool shifted = grid.geometryOffset[0] != 0 || grid.geometryOffset[1] != 0 || grid.geometryOffset[2] != 0;
-  if (!shifted) {
-    os << "        <Geometry GeometryType=\"XYZ\">\n";
-    dataItem(os, "          ", h5File, grid, f);
-    os << "        </Geometry>\n";
-    return;
-  }
-  os << "        <Geometry GeometryType=\"X_Y_Z\">\n";
-  for (int a = 0; a < 3; ++a) {
-    const double off = grid.geometryOffset[a];
-    os << "          <DataItem ItemType=\"Function\" Function=\"$0 " << (off < 0 ? "- " : "+ ") << std::fabs(off)
-       << "\" Dimensions=\"" << grid.count << "\">\n"
-       << "            <DataItem ItemType=\"HyperSlab\" Dimensions=\"" << grid.count << " 1\" Type=\"HyperSlab\">\n"
-       << "              <DataItem Dimensions=\"3 2\" NumberType=\"UInt\" Format=\"XML\">0 " << a << " 1 1 "
-       << grid.count << " 1</DataItem>\n";
-    dataItem(os, "              ", h5File, grid, f);
-    os << "            </DataItem>\n          </DataItem>\n";
-  }
-  os << "        </Geometry>\n";
-}
-
 /// Writes `text` to `path` via `path`.tmp renamed into place.
 void writeAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
@@ -122,10 +99,16 @@ void writeXdmf(const std::string& xmfPath, const std::string& h5FileName, double
        << "        <Time Value=\"" << time << "\"/>\n"
        << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << grid.count
        << "\" NodesPerElement=\"1\"/>\n";
-    for (const XdmfField& f : grid.fields)
-      if (f.name == grid.geometry) geometry(os, h5FileName, grid, f);
+    os << "        <Information Name=\"CoordinateOffset\" Value=\"" << grid.coordinateOffset[0] << ' '
+       << grid.coordinateOffset[1] << ' ' << grid.coordinateOffset[2] << "\"/>\n";
     for (const XdmfField& f : grid.fields) {
-      if (f.name == grid.geometry || f.name == "Coordinates" || f.name == "SolverCoordinates") continue;
+      if (f.name != "Coordinates") continue;
+      os << "        <Geometry GeometryType=\"XYZ\">\n";
+      dataItem(os, "          ", h5FileName, grid, f);
+      os << "        </Geometry>\n";
+    }
+    for (const XdmfField& f : grid.fields) {
+      if (f.name == "Coordinates") continue;
       os << "        <Attribute Name=\"" << xmlEscape(f.name) << "\" AttributeType=\""
          << (f.components == 3 ? "Vector" : "Scalar") << "\" Center=\"Node\">\n";
       if (!f.units.empty()) os << "          <Information Name=\"Units\" Value=\"" << xmlEscape(f.units) << "\"/>\n";

@@ -20,13 +20,12 @@ struct XdmfGrid {
   std::string name;     ///< grid name shown in ParaView, e.g. "Fluid"
   std::string h5Group;  ///< absolute HDF5 group path, e.g. "/PartType0"
   std::uint64_t count = 0;
-  std::vector<XdmfField> fields;  ///< the field named `geometry` becomes the geometry
-  /// The dataset the geometry comes from ("Coordinates" or "SolverCoordinates"); neither coordinate
-  /// dataset is listed as an attribute.
-  std::string geometry = "Coordinates";
-  /// Added to the geometry dataset (Coordinates + CoordinateOffset gives the solver's frame): where it
-  /// is not zero the geometry is X_Y_Z, each axis an XDMF Function "$0 + offset" over a HyperSlab.
-  double geometryOffset[3] = {0, 0, 0};
+  std::vector<XdmfField> fields;  ///< the field named "Coordinates" becomes the XYZ geometry
+  /// The header's CoordinateOffset (solver position = Coordinates + offset), written as an
+  /// Information element of the grid: ParaView's XDMF readers (5.11) evaluate no XDMF Function over
+  /// a HyperSlab (tried: Xdmf2 fails to create its temporary dataset, Xdmf3 reads no points), so
+  /// the geometry is Coordinates, in the file's frame, and sph/render_paraview.py translates by it.
+  double coordinateOffset[3] = {0, 0, 0};
 };
 
 /// `path` with a trailing ".h5" (or ".hdf5") replaced by ".xmf"; otherwise ".xmf" is appended.
