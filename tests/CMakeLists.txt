@@ -78,3 +78,13 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(python_ecosystem PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
+
+# python_paraview: the run's snapshots.xmf (one temporal collection, the snapshots' times) and a PNG
+# rendered headless by python/sph/render_paraview.py (pvbatch, under xvfb-run -a without a DISPLAY);
+# exits 77 (skipped, saying why) without pvbatch or xvfb-run (Debian: apt-get install paraview xvfb).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME python_paraview
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_paraview.py $<TARGET_FILE:sph>)
+  set_tests_properties(python_paraview PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
