@@ -147,7 +147,7 @@ def render(argv):
     display.SetScalarBarVisibility(view, True)
     bar = pv.GetScalarBar(lut, view)
     unit = step[2].get(args.field, "")
-    bar.Title = f"{args.field}{' |v|' if vector else ''}" + (f" [{unit}]" if unit and unit != "dimensionless" else "")
+    bar.Title = f"{args.field}{' magnitude' if vector else ''}" + (f" [{unit}]" if unit and unit != "dimensionless" else "")
     bar.ComponentTitle = ""
     for prop in ("TitleColor", "LabelColor"):
         setattr(bar, prop, [0.0, 0.0, 0.0])
