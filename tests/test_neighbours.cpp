@@ -111,6 +111,44 @@ TEST(NeighbourSearch, OrderWithinListIsIndependentOfStorageOrder) {
   }
 }
 
+TEST_P(NeighbourSearch, VerletListAfterSmallMovesMatchesAFreshSearch) {
+  // Candidates built with a skin, then every particle moved by less than skin/2 and every h grown a
+  // little (2 max|dx| + support max dh < skin): the refreshed list holds exactly the pairs, W and G
+  // of a brute-force search at the new positions, in the order of the neighbours' ids.
+  const Case c = GetParam();
+  const KernelPair kernels{kernelFromName(c.density), kernelFromName(c.gradient)};
+  const std::size_t owned = c.dim == 1 ? 300 : (c.dim == 2 ? 600 : 900);
+  Particles p = randomParticles(c.dim, owned, owned / 3, 17u + static_cast<unsigned>(c.dim));
+  const double skin = 0.05, hMax = *std::max_element(p.h.begin(), p.h.end());
+  CellGrid grid{Vec3{-1.3, -1.3, -1.3}, kernels.support() * hMax + skin, c.dim};
+  NeighbourList candidates, refreshed, brute;
+  buildNeighbourList(p, kernels, grid, candidates, skin);
+  std::mt19937 rng(5u);
+  std::uniform_real_distribution<double> step(-1.0, 1.0);
+  const double move = 0.2 * skin / std::sqrt(static_cast<double>(c.dim));  // |dx| <= 0.2 skin
+  const double growth = 0.1 * skin / kernels.support();                    // support dh <= 0.1 skin
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    for (int a = 0; a < c.dim; ++a) p.pos[i][a] += move * step(rng);
+    p.h[i] += growth * 0.5 * (1.0 + step(rng));
+  }
+  refreshNeighbourList(p, kernels, c.dim, candidates, refreshed);
+  buildNeighbourListBruteForce(p, kernels, c.dim, brute);
+  EXPECT_EQ(refreshed.pairCount(), brute.pairCount());
+  EXPECT_GT(candidates.pairCount(), refreshed.pairCount());  // the skin holds pairs beyond the support
+  for (std::size_t i = 0; i < owned; ++i) {
+    const auto a = listOf(p, refreshed, i), b = listOf(p, brute, i);
+    ASSERT_EQ(a.size(), b.size()) << sphtest::particle(p.id[i], p.pos[i]);
+    for (std::size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(std::get<0>(a[k]), std::get<0>(b[k])) << sphtest::particle(p.id[i], p.pos[i]) << ", neighbour " << k;
+      EXPECT_EQ(std::get<1>(a[k]), std::get<1>(b[k])) << sphtest::particle(p.id[i], p.pos[i]) << ", neighbour " << k;
+      EXPECT_EQ(std::get<2>(a[k]), std::get<2>(b[k])) << sphtest::particle(p.id[i], p.pos[i]) << ", neighbour " << k;
+    }
+    for (std::size_t k = refreshed.offset[i] + 1; k < refreshed.offset[i + 1]; ++k)
+      EXPECT_LT(p.id[refreshed.index[k - 1]], p.id[refreshed.index[k]]) << sphtest::particle(p.id[i], p.pos[i]);
+    EXPECT_EQ(refreshed.selfW[i], brute.selfW[i]) << sphtest::particle(p.id[i], p.pos[i]);
+  }
+}
+
 TEST(NeighbourSearch, RefusesCellsSmallerThanTheSupport) {
   Particles p = randomParticles(1, 10, 0, 3u);
   CellGrid grid{Vec3{-2, 0, 0}, 0.1, 1};

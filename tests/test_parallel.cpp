@@ -124,7 +124,22 @@ INSTANTIATE_TEST_SUITE_P(
         // the steady-state stop of the Poiseuille start-up (periodic edge, gravity)
         SceneCase{"cases/cavity_adami_morris.yaml", {"time.end=0.025"}},
         SceneCase{"cases/cavity_adami_strain_rate.yaml", {"time.end=0.025"}},
-        SceneCase{"tests/scenes/poiseuille_2d.yaml", {}}));
+        SceneCase{"tests/scenes/poiseuille_2d.yaml", {}},
+        // Verlet lists (neighbours.skin): kept across steps, particles migrate at rebuilds only
+        SceneCase{"tests/scenes/blast_2d.yaml", {"neighbours.skin=0.003"}},
+        SceneCase{
+            "tests/scenes/blast_2d.yaml",
+            {"neighbours.skin=0.003", "decomposition={type: metis, cells: 12, rebalance_every: 3, imbalance: 1.0}"}},
+        SceneCase{"cases/sod_cubic_spline.yaml",
+                  {"neighbours.skin=0.002", "smoothing_length={mode: variable, eta: 2.0}", "time.mode=adaptive",
+                   "time.dt=0"}},
+        SceneCase{"tests/scenes/periodic_2d.yaml", {"neighbours.skin=0.003", "time.end=0.05"}},
+        SceneCase{"tests/scenes/periodic_2d.yaml",
+                  {"neighbours.skin=0.003", "domain.periodic=[false, true]", "domain.reflective=[true, false]",
+                   "time.end=0.1"}},
+        SceneCase{"tests/scenes/walls_2d.yaml", {"time.max_steps=60", "neighbours.skin=5e-6"}},
+        SceneCase{"cases/cavity_adami_morris.yaml", {"time.end=0.025", "neighbours.skin=5e-6"}},
+        SceneCase{"tests/scenes/poiseuille_2d.yaml", {"neighbours.skin=0.01"}}));
 
 TEST(Rebalancing, MovesTheCutsTowardsEqualWork) {
   // The Sod tube's left half has four times the pairs per particle of its right half, so slabs that

@@ -115,7 +115,13 @@ INSTANTIATE_TEST_SUITE_P(
                     {"time.mode=adaptive", "time.dt=0", "smoothing_length={mode: variable, eta: 2.0}",
                      "output.every_time=0", "output.every_steps=30", "time.max_steps=60"}},
         // 2D walls: virtual particles, continuity density, strain-rate viscosity, XSPH, boundary force
-        RestartCase{"tests/scenes/walls_2d.yaml", {"output.every_steps=50", "time.max_steps=100"}}));
+        RestartCase{"tests/scenes/walls_2d.yaml", {"output.every_steps=50", "time.max_steps=100"}},
+        // Verlet lists: the restart builds them afresh where the whole run reuses older ones
+        RestartCase{"tests/scenes/walls_2d.yaml",
+                    {"output.every_steps=50", "time.max_steps=100", "neighbours.skin=5e-6"}},
+        RestartCase{"cases/sod_cubic_spline.yaml",
+                    {"time.mode=adaptive", "time.dt=0", "smoothing_length={mode: variable, eta: 2.0}",
+                     "output.every_time=0", "output.every_steps=30", "time.max_steps=60", "neighbours.skin=0.002"}}));
 
 double headerValue(const SnapshotHeader& h, const std::string& name) {
   for (const auto& [key, values] : h.extraAttributes)

@@ -132,19 +132,34 @@ class Simulation {
   std::unique_ptr<Decomposition> makeDecomposition(const std::vector<Vec3>& positions,
                                                    const std::vector<double>& weights) const;
   /// Every rebalance_every steps: if the work imbalance passes the threshold, decompose afresh.
-  void rebalanceIfNeeded();
+  /// `beforeRebuild`: called in a step between the drift and the rebuild of the neighbour lists
+  /// (neighbours.skin > 0), which then follow at once.
+  void rebalanceIfNeeded(bool beforeRebuild = false);
+  bool rebalanceDue_ = false;  ///< neighbours.skin > 0: a rebalancing check waits for the next rebuild
   double lastImbalance_ = 1.0;
   long rebalances_ = 0;
   void restart(const std::string& path);
   double lastGoodTime_ = 0.0;
   long lastGoodStep_ = 0;
   Particles lastGood_;  ///< the owned particles before the step in progress (written if it blows up)
-  /// Halo exchange and neighbour lists for the current positions (collective).
-  void buildNeighbours();
+  /// Halo exchange and neighbour lists for the current positions (collective). With
+  /// neighbours.skin > 0 and `rebuild` false: the halo's Kinematics fields refreshed and the kept
+  /// candidate lists re-evaluated instead.
+  void buildNeighbours(bool rebuild = true);
+  /// Verlet lists (neighbours.skin > 0): the candidate pairs, and the owned particles' positions and
+  /// smoothing lengths when they were built.
+  NeighbourList candidates_;
+  std::vector<Vec3> positionsAtBuild_;
+  std::vector<double> hAtBuild_;
+  bool neighboursValid_ = false;
+  long neighbourBuilds_ = 0;
+  /// neighbours.skin > 0: whether the candidate lists may miss a pair, 2 max|x - x_build| +
+  /// support max(h - h_build) >= skin, or a particle crossed a reflective edge (one collective).
+  bool neighboursStale();
   /// buildNeighbours plus the halo's densities: the state the implicit half step at the start of a
   /// step expects, after a restart or a rebalancing (collective).
   void buildImplicitNeighbours();
-  void computeDerivatives();
+  void computeDerivatives(bool rebuildNeighbours = true);
   /// The context the physics terms compute in (halo refresh and rank sums bound to this run).
   PhysicsContext physicsContext();
   /// Half a step of every term integrated implicitly (after each half kick; collective).

@@ -225,6 +225,9 @@ void Simulation::printSummary(const RunSummary& summary) const {
     std::printf("%s at t = %.6g %s (step %ld): relative change of the velocity field %.3e, tolerance %.1e\n",
                 summary.steadyReached ? "steady state reached" : "steady state NOT reached by the end", summary.time,
                 scene_.units.time.c_str(), summary.steps, summary.steadyChange, scene_.time.steadyTolerance);
+  if (scene_.neighbours.skin > 0.0)
+    std::printf("neighbour lists (skin %.4g %s) built %ld times in %ld steps\n", scene_.neighbours.skin,
+                scene_.units.length.c_str(), neighbourBuilds_, summary.stepsRun);
   std::printf("smallest stability limit over the run: %.4g %s (%s)\n", summary.smallestLimit, scene_.units.time.c_str(),
               summary.smallestLimitName.c_str());
   for (const auto& term : terms_) {

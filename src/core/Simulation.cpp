@@ -134,7 +134,7 @@ std::unique_ptr<Decomposition> Simulation::makeDecomposition(const std::vector<V
   return std::make_unique<SlabDecomposition>(SlabDecomposition::balanced(cfg.axis, ranks_, along, weights));
 }
 
-void Simulation::rebalanceIfNeeded() {
+void Simulation::rebalanceIfNeeded(bool beforeRebuild) {
   // Work per rank: particles plus neighbour pairs of the last force evaluation (LAMMPS `balance`-like).
   const std::size_t n = fluid_.nOwned;
   double work = 0.0;
@@ -173,20 +173,40 @@ void Simulation::rebalanceIfNeeded() {
   decomposition_ = makeDecomposition(positions, allWeights);
   exchange_.migrate(fluid_, *decomposition_);
   exchange_.checkCensus(fluid_, census_, "rebalancing", step_);
+  neighboursValid_ = false;  // the particles moved between ranks: the next step rebuilds the lists
   // the implicit half step at the start of the next step works on the current neighbour lists
-  if (integrator_.hasImplicitTerms()) buildImplicitNeighbours();
+  if (integrator_.hasImplicitTerms() && !beforeRebuild) buildImplicitNeighbours();
   ++rebalances_;
   if (rank_ == 0 && !options_.quiet)
     std::printf("rebalanced at step %ld (work imbalance %.3f > %.3f): %s\n", step_, lastImbalance_,
                 scene_.decomposition.imbalance, decomposition_->describe().c_str());
 }
 
-void Simulation::buildNeighbours() {
-  // Halo of other ranks' particles within one kernel support of the largest h.
+bool Simulation::neighboursStale() {
+  double local[3] = {neighboursValid_ ? 0.0 : 1.0, 0.0, 0.0}, global[3] = {0.0, 0.0, 0.0};  // flag, D, growth
+  for (std::size_t i = 0; i < fluid_.nOwned && neighboursValid_; ++i) {
+    local[1] = std::max(local[1], norm(fluid_.pos[i] - positionsAtBuild_[i]));
+    local[2] = std::max(local[2], fluid_.h[i] - hAtBuild_[i]);
+    for (int a = 0; a < scene_.dimension; ++a)  // the mirror back into the box happens at migration
+      if (scene_.reflective[a] && (fluid_.pos[i][a] < scene_.domainMin[a] || fluid_.pos[i][a] > scene_.domainMax[a]))
+        local[0] = 1.0;
+  }
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MAX, comm_);
+  return global[0] > 0.0 || 2.0 * global[1] + scene_.kernel.support() * global[2] >= scene_.neighbours.skin;
+}
+
+void Simulation::buildNeighbours(bool rebuild) {
+  const double skin = scene_.neighbours.skin;
+  if (skin > 0.0 && !rebuild && neighboursValid_) {
+    exchange_.updateHalo(fluid_, HaloFields::Kinematics);
+    refreshNeighbourList(fluid_, scene_.kernel, scene_.dimension, candidates_, neighbours_);
+    return;
+  }
+  // Halo of other ranks' particles within one kernel support of the largest h (plus the skin).
   double hMaxLocal = 0.0, hMax = 0.0;
   for (std::size_t i = 0; i < fluid_.nOwned; ++i) hMaxLocal = std::max(hMaxLocal, fluid_.h[i]);
   MPI_Allreduce(&hMaxLocal, &hMax, 1, MPI_DOUBLE, MPI_MAX, comm_);
-  const double reach = scene_.kernel.support() * hMax;
+  const double reach = scene_.kernel.support() * hMax + skin;
   for (int a = 0; a < scene_.dimension; ++a)
     if (scene_.periodic[a] && scene_.domainMax[a] - scene_.domainMin[a] < 2.0 * reach)
       throw CollectiveError("the periodic axis " + std::to_string(a) +
@@ -199,7 +219,16 @@ void Simulation::buildNeighbours() {
   grid.origin = scene_.domainMin;
   grid.cellSize = reach;
   grid.dimension = scene_.dimension;
-  buildNeighbourList(fluid_, scene_.kernel, grid, neighbours_);
+  if (skin <= 0.0) {
+    buildNeighbourList(fluid_, scene_.kernel, grid, neighbours_);
+    return;
+  }
+  buildNeighbourList(fluid_, scene_.kernel, grid, candidates_, skin);
+  refreshNeighbourList(fluid_, scene_.kernel, scene_.dimension, candidates_, neighbours_);
+  positionsAtBuild_.assign(fluid_.pos.begin(), fluid_.pos.begin() + static_cast<long>(fluid_.nOwned));
+  hAtBuild_.assign(fluid_.h.begin(), fluid_.h.begin() + static_cast<long>(fluid_.nOwned));
+  neighboursValid_ = true;
+  ++neighbourBuilds_;
 }
 
 void Simulation::buildImplicitNeighbours() {
@@ -207,8 +236,8 @@ void Simulation::buildImplicitNeighbours() {
   exchange_.updateHalo(fluid_, HaloFields::Thermo);  // the halo's densities, as after computeDerivatives
 }
 
-void Simulation::computeDerivatives() {
-  buildNeighbours();
+void Simulation::computeDerivatives(bool rebuildNeighbours) {
+  buildNeighbours(rebuildNeighbours);
   pairsTotal_ += neighbours_.pairCount();
 
   PhysicsContext ctx = physicsContext();
@@ -297,9 +326,17 @@ void Simulation::step() {
     throw CollectiveError(msg.str());
   }
   integrator_.beginStep(fluid_, dt_);
-  exchange_.migrate(fluid_, *decomposition_);
-  exchange_.checkCensus(fluid_, census_, "migration", step_ + 1);
-  computeDerivatives();
+  // Particles change rank only when the neighbour lists are rebuilt (every step without a skin).
+  const bool rebuild = !(scene_.neighbours.skin > 0.0) || neighboursStale();
+  if (rebuild) {
+    if (rebalanceDue_) {  // with a skin, a rebalancing waits for the next rebuild (the same on any rank count)
+      rebalanceDue_ = false;
+      rebalanceIfNeeded(true);
+    }
+    exchange_.migrate(fluid_, *decomposition_);
+    exchange_.checkCensus(fluid_, census_, "migration", step_ + 1);
+  }
+  computeDerivatives(rebuild);
   integrator_.endStep(fluid_, dt_);
   time_ += dt_;
   if (std::fabs(time_ - scene_.time.end) <= 1e-12 * scene_.time.end) time_ = scene_.time.end;
@@ -307,8 +344,10 @@ void Simulation::step() {
   checkFinite();
   limit_ = collectLimit();
   if (limit_.dt < minLimit_.dt) minLimit_ = limit_;
-  if (scene_.decomposition.rebalanceEvery > 0 && ranks_ > 1 && step_ % scene_.decomposition.rebalanceEvery == 0)
-    rebalanceIfNeeded();
+  if (scene_.decomposition.rebalanceEvery > 0 && ranks_ > 1 && step_ % scene_.decomposition.rebalanceEvery == 0) {
+    if (scene_.neighbours.skin > 0.0) rebalanceDue_ = true;
+    else rebalanceIfNeeded();
+  }
   // A fixed step that the flow has pushed above the stability limit would blow up a few steps
   // later: stop now, with the last good state, and say which limit and by how much.
   const bool more = time_ < scene_.time.end * (1.0 - 1e-12);

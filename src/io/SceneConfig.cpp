@@ -155,6 +155,8 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
     cfg.output.directory = "output/" + cfg.name;
   }
 
+  if (root.has("neighbours")) cfg.neighbours.skin = root.child("neighbours").nonNegative("skin", 0.0);
+
   if (root.has("decomposition")) {
     const ParamNode dec = root.child("decomposition");
     cfg.decomposition.type = dec.choice("type", "slab", {"slab", "metis"});

@@ -29,7 +29,8 @@ inline long cellCoord(double x, double origin, double size) {
 
 template <class KD, class KG>
 void pairLoop(const Particles& p, const CellGrid& grid, const std::vector<long>& cellOf, const CellIndexing& cells,
-              const std::vector<std::size_t>& cellStart, const std::vector<std::uint32_t>& sorted, NeighbourList& out) {
+              const std::vector<std::size_t>& cellStart, const std::vector<std::uint32_t>& sorted, double skin,
+              NeighbourList& out) {
   const int dim = grid.dimension;
   const KernelEvaluator<KD> kd(dim);
   const KernelEvaluator<KG> kg(dim);
@@ -61,7 +62,7 @@ void pairLoop(const Particles& p, const CellGrid& grid, const std::vector<long>&
             const Vec3 dxv = xi - p.pos[j];
             const double r2 = norm2(dxv);
             const double hij = pairSmoothingLength(hi, p.h[j]);
-            const double reachR = support * hij;
+            const double reachR = support * hij + skin;
             if (r2 >= reachR * reachR) continue;
             const double r = std::sqrt(r2);
             out.index.push_back(j);
@@ -75,13 +76,14 @@ void pairLoop(const Particles& p, const CellGrid& grid, const std::vector<long>&
 
 }  // namespace
 
-void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& grid, NeighbourList& out) {
+void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& grid, NeighbourList& out,
+                        double skin) {
   const std::size_t n = p.size();
   if (n > std::numeric_limits<std::uint32_t>::max())
     throw std::runtime_error("too many particles on one rank for 32-bit neighbour indices");
   if (!(grid.cellSize > 0)) throw std::runtime_error("cell size must be positive");
   const double hMax = p.h.empty() ? 0.0 : *std::max_element(p.h.begin(), p.h.end());
-  if (grid.cellSize < kernels.support() * hMax * (1.0 - 1e-12))
+  if (grid.cellSize < (kernels.support() * hMax + skin) * (1.0 - 1e-12))
     throw std::runtime_error("cell size " + std::to_string(grid.cellSize) + " is below the kernel support " +
                              std::to_string(kernels.support() * hMax));
   // Cell coordinates of every particle (owned and halo) on the global grid.
@@ -124,7 +126,55 @@ void buildNeighbourList(const Particles& p, const KernelPair& kernels, const Cel
       [&](auto kd, auto kg) {
         using KD = decltype(kd);
         using KG = decltype(kg);
-        pairLoop<KD, KG>(p, grid, cellOf, cells, cellStart, sorted, out);
+        pairLoop<KD, KG>(p, grid, cellOf, cells, cellStart, sorted, skin, out);
+      },
+      kernels.density, kernels.gradient);
+  if (skin > 0.0) {
+    // Candidates of a Verlet list, ordered by global id: the pairs refreshNeighbourList keeps are
+    // then in the same order whenever the list was built, so results do not depend on the rebuilds.
+    for (std::size_t i = 0; i < p.nOwned; ++i)
+      std::sort(out.index.begin() + static_cast<long>(out.offset[i]),
+                out.index.begin() + static_cast<long>(out.offset[i + 1]),
+                [&](std::uint32_t a, std::uint32_t b) { return p.id[a] < p.id[b]; });
+    out.W.clear();  // refreshNeighbourList evaluates the kernels at each step's positions
+    out.G.clear();
+  }
+}
+
+void refreshNeighbourList(const Particles& p, const KernelPair& kernels, int dimension, const NeighbourList& candidates,
+                          NeighbourList& out) {
+  std::visit(
+      [&](auto kdType, auto kgType) {
+        using KD = decltype(kdType);
+        using KG = decltype(kgType);
+        const int dim = dimension;
+        const KernelEvaluator<KD> kd(dim);
+        const KernelEvaluator<KG> kg(dim);
+        const double support = std::max(KD::support, KG::support);
+        const std::size_t nOwned = p.nOwned;
+        out.offset.assign(nOwned + 1, 0);
+        out.selfW.resize(nOwned);
+        out.index.clear();
+        out.W.clear();
+        out.G.clear();
+        for (std::size_t i = 0; i < nOwned; ++i) {
+          out.offset[i] = out.index.size();
+          out.selfW[i] = kd.W(0.0, p.h[i]);
+          const Vec3 xi = p.pos[i];
+          const double hi = p.h[i];
+          for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k) {
+            const std::uint32_t j = candidates.index[k];
+            const double r2 = norm2(xi - p.pos[j]);
+            const double hij = pairSmoothingLength(hi, p.h[j]);
+            const double reachR = support * hij;
+            if (r2 >= reachR * reachR) continue;
+            const double r = std::sqrt(r2);
+            out.index.push_back(j);
+            out.W.push_back(kd.W(r, hij));
+            out.G.push_back(r > 0.0 ? kg.dWdr(r, hij) / r : 0.0);
+          }
+        }
+        out.offset[nOwned] = out.index.size();
       },
       kernels.density, kernels.gradient);
 }

@@ -59,6 +59,13 @@ struct RiemannAnalysisConfig {
   double windowMin = -0.35, windowMax = 0.35;
 };
 
+/// Neighbour lists kept across steps (Verlet lists): built with r < support h_ij + skin and the halo
+/// one skin wider, then reused, with the kernel values recomputed each step, until the particles have
+/// moved (or h grown) by half the skin. 0: rebuilt every step.
+struct NeighbourConfig {
+  double skin = 0.0;  ///< [length]
+};
+
 struct DecompositionConfig {
   std::string type = "slab";  ///< slab or metis
   int axis = -1;              ///< slab axis (-1: the longest axis of the domain)
@@ -81,6 +88,7 @@ struct SceneConfig {
   TimeConfig time;
   OutputConfig output;
   DecompositionConfig decomposition;
+  NeighbourConfig neighbours;
   RiemannAnalysisConfig riemann;
 
   /// The scene file's section of each material (empty for scenes built in code), from which

@@ -32,9 +32,16 @@ struct CellGrid {
 };
 
 /// Build the neighbour lists of the owned particles of `p` (owned + halo positions and h are read).
-/// Neighbours are all j != i with r_ij < support * h_ij. The grid cell size must be at least
-/// support * max(h). Dispatches on the kernel pair once, then runs a kernel-specific loop.
-void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& grid, NeighbourList& out);
+/// Neighbours are all j != i with r_ij < support * h_ij + skin. The grid cell size must be at least
+/// support * max(h) + skin. Dispatches on the kernel pair once, then runs a kernel-specific loop.
+void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& grid, NeighbourList& out,
+                        double skin = 0.0);
+
+/// The pairs of `candidates` (a list built with a skin) that are neighbours at the current positions
+/// and smoothing lengths (r_ij < support h_ij), in the candidates' order, with W_ij and G_ij evaluated
+/// now: the per-step half of a Verlet list. Dispatches on the kernel pair once.
+void refreshNeighbourList(const Particles& p, const KernelPair& kernels, int dimension, const NeighbourList& candidates,
+                          NeighbourList& out);
 
 /// Reference implementation by brute force over all pairs (for tests): same content, same order
 /// within each particle after sorting by global id.
