@@ -123,6 +123,40 @@ INSTANTIATE_TEST_SUITE_P(
                     {"time.mode=adaptive", "time.dt=0", "smoothing_length={mode: variable, eta: 2.0}",
                      "output.every_time=0", "output.every_steps=30", "time.max_steps=60", "neighbours.skin=0.002"}}));
 
+TEST(VerletLists, ResultsDoNotDependOnTheSkin) {
+  // Two skins rebuild the lists at different steps (and the cavity's walls and lid make the pairs
+  // change): each particle's neighbours are summed in id order, so the runs agree bit for bit; and
+  // the kept lists are the every-step search up to the order of the sums (round-off only).
+  const std::vector<std::string> base = {"time.end=0.01", "output.every_time=0"};
+  auto with = [&](const char* skin) {
+    std::vector<std::string> o = base;
+    o.push_back(std::string("neighbours.skin=") + skin);
+    return o;
+  };
+  const GatheredParticles a = runScene(MPI_COMM_WORLD, "cases/cavity_adami_morris.yaml", with("4e-6"),
+                                       sharedDirectory(MPI_COMM_WORLD, "skin_a"));
+  const GatheredParticles b = runScene(MPI_COMM_WORLD, "cases/cavity_adami_morris.yaml", with("1.2e-5"),
+                                       sharedDirectory(MPI_COMM_WORLD, "skin_b"));
+  const GatheredParticles none =
+      runScene(MPI_COMM_WORLD, "cases/cavity_adami_morris.yaml", with("0"), sharedDirectory(MPI_COMM_WORLD, "skin_0"));
+  if (worldRank() == 0) {
+    ASSERT_FALSE(a.id.empty());
+    EXPECT_TRUE(identical(a, b)) << "largest difference " << largestRelativeDifference(a, b);
+    // differences on the scale of each field (velocities vanish in the vortex centre and the corners)
+    double vScale = 0, rhoScale = 0, dv = 0, drho = 0, dx = 0;
+    for (std::size_t i = 0; i < a.id.size(); ++i) {
+      vScale = std::max(vScale, norm(a.vel[i]));
+      rhoScale = std::max(rhoScale, a.rho[i]);
+      dv = std::max(dv, norm(a.vel[i] - none.vel[i]));
+      drho = std::max(drho, std::fabs(a.rho[i] - none.rho[i]));
+      dx = std::max(dx, norm(a.pos[i] - none.pos[i]));
+    }
+    EXPECT_LT(dv, 1e-9 * vScale);
+    EXPECT_LT(drho, 1e-9 * rhoScale);
+    EXPECT_LT(dx, 1e-9 * 1e-3);  // the box is 1 mm
+  }
+}
+
 double headerValue(const SnapshotHeader& h, const std::string& name) {
   for (const auto& [key, values] : h.extraAttributes)
     if (key == name && !values.empty()) return values.front();
