@@ -27,6 +27,21 @@ inline long cellCoord(double x, double origin, double size) {
   return static_cast<long>(std::floor((x - origin) / size));
 }
 
+/// Appends j to the list being built when r_ij < support h_ij + skin, with W_ij and G_ij: the one
+/// pair test and kernel evaluation of both the cell search and the Verlet-list refresh.
+template <class KD, class KG>
+inline void addIfInReach(const Particles& p, const KernelEvaluator<KD>& kd, const KernelEvaluator<KG>& kg,
+                         double support, double skin, const Vec3& xi, double hi, std::uint32_t j, NeighbourList& out) {
+  const double r2 = norm2(xi - p.pos[j]);
+  const double hij = pairSmoothingLength(hi, p.h[j]);
+  const double reachR = support * hij + skin;
+  if (r2 >= reachR * reachR) return;
+  const double r = std::sqrt(r2);
+  out.index.push_back(j);
+  out.W.push_back(kd.W(r, hij));
+  out.G.push_back(r > 0.0 ? kg.dWdr(r, hij) / r : 0.0);
+}
+
 template <class KD, class KG>
 void pairLoop(const Particles& p, const CellGrid& grid, const std::vector<long>& cellOf, const CellIndexing& cells,
               const std::vector<std::size_t>& cellStart, const std::vector<std::uint32_t>& sorted, double skin,
@@ -59,15 +74,7 @@ void pairLoop(const Particles& p, const CellGrid& grid, const std::vector<long>&
           for (std::size_t s = cellStart[cell]; s < cellStart[cell + 1]; ++s) {
             const std::uint32_t j = sorted[s];
             if (j == i) continue;
-            const Vec3 dxv = xi - p.pos[j];
-            const double r2 = norm2(dxv);
-            const double hij = pairSmoothingLength(hi, p.h[j]);
-            const double reachR = support * hij + skin;
-            if (r2 >= reachR * reachR) continue;
-            const double r = std::sqrt(r2);
-            out.index.push_back(j);
-            out.W.push_back(kd.W(r, hij));
-            out.G.push_back(r > 0.0 ? kg.dWdr(r, hij) / r : 0.0);
+            addIfInReach(p, kd, kg, support, skin, xi, hi, j, out);
           }
         }
   }
@@ -162,17 +169,8 @@ void refreshNeighbourList(const Particles& p, const KernelPair& kernels, int dim
           out.selfW[i] = kd.W(0.0, p.h[i]);
           const Vec3 xi = p.pos[i];
           const double hi = p.h[i];
-          for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k) {
-            const std::uint32_t j = candidates.index[k];
-            const double r2 = norm2(xi - p.pos[j]);
-            const double hij = pairSmoothingLength(hi, p.h[j]);
-            const double reachR = support * hij;
-            if (r2 >= reachR * reachR) continue;
-            const double r = std::sqrt(r2);
-            out.index.push_back(j);
-            out.W.push_back(kd.W(r, hij));
-            out.G.push_back(r > 0.0 ? kg.dWdr(r, hij) / r : 0.0);
-          }
+          for (std::size_t k = candidates.offset[i]; k < candidates.offset[i + 1]; ++k)
+            addIfInReach(p, kd, kg, support, 0.0, xi, hi, candidates.index[k], out);
         }
         out.offset[nOwned] = out.index.size();
       },
