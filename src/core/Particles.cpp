@@ -51,6 +51,31 @@ void Particles::appendFrom(const Particles& src, std::size_t i) {
   }
 }
 
+void Particles::assignOwned(const Particles& src) {
+  if (layout_ != src.layout_) {
+    layout_ = src.layout_;
+    *this = Particles(layout_);
+  }
+  const std::size_t n = src.nOwned;
+  for (int k = 0; k < kFieldCount; ++k) {
+    const Field f = static_cast<Field>(k);
+    if (!has(f)) continue;
+    visitCoreField(*this, f, [&](auto& column) {
+      using Column = std::decay_t<decltype(column)>;
+      visitCoreField(src, f, [&](const auto& from) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(from)>, Column>)
+          column.assign(from.begin(), from.begin() + static_cast<long>(n));
+      });
+    });
+  }
+  extra.resize(src.extra.size());
+  for (std::size_t e = 0; e < extra.size(); ++e) {
+    const std::size_t c = static_cast<std::size_t>(layout_->extras[e].components);
+    extra[e].assign(src.extra[e].begin(), src.extra[e].begin() + static_cast<long>(n * c));
+  }
+  nOwned = n;
+}
+
 void Particles::appendSelected(const Particles& src, const std::vector<std::uint32_t>& index) {
   if (src.layout_ != layout_) {  // different layouts: field by field per particle, by name
     for (std::uint32_t i : index) appendFrom(src, i);

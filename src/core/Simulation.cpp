@@ -312,8 +312,7 @@ double Simulation::chooseDt() {
 void Simulation::step() {
   // Keep the state before the step: if the step fails, this is the last good state to write.
   if (scene_.output.lastGoodState) {
-    lastGood_ = fluid_;
-    lastGood_.dropHalo();
+    lastGood_.assignOwned(fluid_);  // the owned particles only, into the storage of the last step
   }
   lastGoodTime_ = time_;
   lastGoodStep_ = step_;

@@ -59,6 +59,8 @@ struct Particles {
   /// Append particle `i` of `src`: every field both layouts hold (extras matched by name); the
   /// fields `src` lacks are zero.
   void appendFrom(const Particles& src, std::size_t i);
+  /// Become a copy of the owned particles of `src` (its layout, no halo), reusing this set's storage.
+  void assignOwned(const Particles& src);
   /// Append the particles `index` of `src`, which has the same layout, field by field.
   void appendSelected(const Particles& src, const std::vector<std::uint32_t>& index);
   /// Copy particle `from` over particle `to` (all fields) within this set.
