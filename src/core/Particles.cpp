@@ -12,6 +12,21 @@ template <class T> std::size_t elementsPerParticle(const FieldSpec& spec) {
   return std::is_same_v<T, Vec3> ? 1 : static_cast<std::size_t>(spec.components);
 }
 
+/// Calls copy(destination column, source column) for every core field `dst` holds, with the
+/// same-typed column of `src` (which must hold it too).
+template <class Copy> void forEachCoreColumnPair(Particles& dst, const Particles& src, Copy&& copy) {
+  for (int k = 0; k < kFieldCount; ++k) {
+    const Field f = static_cast<Field>(k);
+    if (!dst.has(f) || !src.has(f)) continue;
+    visitCoreField(dst, f, [&](auto& column) {
+      using Column = std::decay_t<decltype(column)>;
+      visitCoreField(src, f, [&](const auto& from) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(from)>, Column>) copy(column, from);
+      });
+    });
+  }
+}
+
 }  // namespace
 
 void Particles::resize(std::size_t n) {
@@ -57,17 +72,9 @@ void Particles::assignOwned(const Particles& src) {
     *this = Particles(layout_);
   }
   const std::size_t n = src.nOwned;
-  for (int k = 0; k < kFieldCount; ++k) {
-    const Field f = static_cast<Field>(k);
-    if (!has(f)) continue;
-    visitCoreField(*this, f, [&](auto& column) {
-      using Column = std::decay_t<decltype(column)>;
-      visitCoreField(src, f, [&](const auto& from) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(from)>, Column>)
-          column.assign(from.begin(), from.begin() + static_cast<long>(n));
-      });
-    });
-  }
+  forEachCoreColumnPair(*this, src, [n](auto& column, const auto& from) {
+    column.assign(from.begin(), from.begin() + static_cast<long>(n));
+  });
   extra.resize(src.extra.size());
   for (std::size_t e = 0; e < extra.size(); ++e) {
     const std::size_t c = static_cast<std::size_t>(layout_->extras[e].components);
@@ -83,17 +90,9 @@ void Particles::appendSelected(const Particles& src, const std::vector<std::uint
   }
   const std::size_t at = size();
   resize(at + index.size());
-  for (int k = 0; k < kFieldCount; ++k) {
-    const Field f = static_cast<Field>(k);
-    if (!has(f)) continue;
-    visitCoreField(*this, f, [&](auto& column) {
-      using Column = std::decay_t<decltype(column)>;
-      visitCoreField(src, f, [&](const auto& from) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(from)>, Column>)
-          for (std::size_t n = 0; n < index.size(); ++n) column[at + n] = from[index[n]];
-      });
-    });
-  }
+  forEachCoreColumnPair(*this, src, [&](auto& column, const auto& from) {
+    for (std::size_t n = 0; n < index.size(); ++n) column[at + n] = from[index[n]];
+  });
   for (std::size_t e = 0; e < extra.size(); ++e) {
     const std::size_t c = static_cast<std::size_t>(layout_->extras[e].components);
     for (std::size_t n = 0; n < index.size(); ++n)

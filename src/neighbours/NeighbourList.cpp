@@ -27,6 +27,15 @@ inline long cellCoord(double x, double origin, double size) {
   return static_cast<long>(std::floor((x - origin) / size));
 }
 
+/// Empties `out` for the lists of `nOwned` particles (offsets and self-contributions sized).
+inline void startLists(std::size_t nOwned, NeighbourList& out) {
+  out.offset.assign(nOwned + 1, 0);
+  out.selfW.resize(nOwned);
+  out.index.clear();
+  out.W.clear();
+  out.G.clear();
+}
+
 /// Appends j to the list being built when r_ij < support h_ij + skin, with W_ij and G_ij: the one
 /// pair test and kernel evaluation of both the cell search and the Verlet-list refresh.
 template <class KD, class KG>
@@ -51,11 +60,7 @@ void pairLoop(const Particles& p, const CellGrid& grid, const std::vector<long>&
   const KernelEvaluator<KG> kg(dim);
   const double support = std::max(KD::support, KG::support);
   const std::size_t nOwned = p.nOwned;
-  out.offset.assign(nOwned + 1, 0);
-  out.selfW.resize(nOwned);
-  out.index.clear();
-  out.W.clear();
-  out.G.clear();
+  startLists(nOwned, out);
   const int reach[3] = {1, dim >= 2 ? 1 : 0, dim >= 3 ? 1 : 0};
   for (std::size_t i = 0; i < nOwned; ++i) {
     out.offset[i] = out.index.size();
@@ -159,11 +164,7 @@ void refreshNeighbourList(const Particles& p, const KernelPair& kernels, int dim
         const KernelEvaluator<KG> kg(dim);
         const double support = std::max(KD::support, KG::support);
         const std::size_t nOwned = p.nOwned;
-        out.offset.assign(nOwned + 1, 0);
-        out.selfW.resize(nOwned);
-        out.index.clear();
-        out.W.clear();
-        out.G.clear();
+        startLists(nOwned, out);
         for (std::size_t i = 0; i < nOwned; ++i) {
           out.offset[i] = out.index.size();
           out.selfW[i] = kd.W(0.0, p.h[i]);
@@ -180,11 +181,7 @@ void refreshNeighbourList(const Particles& p, const KernelPair& kernels, int dim
 void buildNeighbourListBruteForce(const Particles& p, const KernelPair& kernels, int dimension, NeighbourList& out) {
   const double support = kernels.support();
   const std::size_t nOwned = p.nOwned;
-  out.offset.assign(nOwned + 1, 0);
-  out.selfW.resize(nOwned);
-  out.index.clear();
-  out.W.clear();
-  out.G.clear();
+  startLists(nOwned, out);
   for (std::size_t i = 0; i < nOwned; ++i) {
     out.offset[i] = out.index.size();
     out.selfW[i] = kernelW(kernels.density, 0.0, p.h[i], dimension);
