@@ -3,17 +3,17 @@
 // its particles; one of our snapshots fed back continues the run; bad files are refused with a
 // message naming the scene key. 1 and 2 ranks (every rank reads the whole file).
 //
-// What "continues the run" can honestly mean: a fresh start recomputes the derivatives from the
-// file's state (x, v, e at the full step), while the uninterrupted run computed them at the step's
-// predicted velocity and energy (v + dt/2 a of the previous step) and a --restart restores them.
-// So a run started from the snapshot of step N reaches the uninterrupted run's state at step 2N
-// (to 1e-12: the summation order may differ) exactly when the derivatives depend on positions,
-// masses and a fixed internal energy only: summation density, the equation of state and the
-// pressure gradient, with a fixed step. With artificial viscosity or the energy equation the
-// derivatives depend on the velocity and the fresh start differs at O(dt^2) per step; that is
-// tested too (same start state, a small but nonzero difference), as the documented limit. Nor can
-// a fresh start continue a variable-h run: h is updated after the forces, so the forces of step N
-// used the h of step N-1, which the snapshot does not hold.
+// What "continues the run" can honestly mean: a fresh start (initial_conditions.derivatives:
+// compute, the default) recomputes the derivatives from the file's state (x, v, e at the full
+// step), while the uninterrupted run computed them at the step's predicted velocity and energy
+// (v + dt/2 a of the previous step). So a run started from the snapshot of step N reaches the
+// uninterrupted run's state at step 2N (to 1e-12: the summation order may differ) when the
+// derivatives depend on positions, masses and a fixed internal energy only; with artificial
+// viscosity or the energy equation it differs at O(dt^2) per step (tested as the documented
+// limit). With derivatives: file the snapshot's accelerations, rates and step limit are taken as
+// --restart takes them, and the continuation matches to 1e-12 with viscosity, the energy equation
+// and variable h too (h is updated after the forces, so the forces of step N used the h the
+// snapshot holds).
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <mpi.h>
@@ -288,12 +288,17 @@ const char* kFullPhysics =
     "{summation_density: {}, equation_of_state: {}, pressure_gradient: {}, "
     "artificial_viscosity: {alpha: 1.0, beta: 2.0, eta2_factor: 0.01}, energy_equation: {}}";
 
-/// The run from snapshot_0001 (step N) of `whole` as builder: file, for the remaining N steps.
-GatheredParticles continueFromSnapshot(const std::string& physics, const std::string& whole, const std::string& out) {
+/// The run from snapshot_0001 (step N) of `whole` as builder: file, for the remaining N steps;
+/// `derivatives`: the value of initial_conditions.derivatives (compute: recomputed at the start).
+GatheredParticles continueFromSnapshot(const std::string& physics, const std::string& whole, const std::string& out,
+                                       const std::string& derivatives = "compute",
+                                       const std::vector<std::string>& extra = {}) {
   const SnapshotContents at = readSnapshot(MPI_COMM_WORLD, whole + "/snapshot_0001.h5");
   EXPECT_EQ(at.header.step, kN);
   std::vector<std::string> o = sodOverrides(physics);
-  o.push_back("initial_conditions={builder: file, file: " + whole + "/snapshot_0001.h5}");
+  o.insert(o.end(), extra.begin(), extra.end());
+  o.push_back("initial_conditions={builder: file, derivatives: " + derivatives + ", file: " + whole +
+              "/snapshot_0001.h5}");
   o.push_back("time.max_steps=" + std::to_string(kN));
   char end[64];
   std::snprintf(end, sizeof end, "time.end=%.17g", 0.2 - at.header.time);  // the remaining time
@@ -344,6 +349,70 @@ TEST(IcFile, SnapshotFedBackStartsFromTheSnapshotButIsNoRestartWithViscosity) {
   EXPECT_GT(largestDifference(whole, again), 1e-12);
   EXPECT_LT(dv, 1e-3 * vmax) << "largest velocity difference " << dv << " of the largest velocity " << vmax;
   std::printf("fresh start from step %d with viscosity: largest velocity difference %g of %g\n", kN, dv, vmax);
+}
+
+TEST(IcFile, SnapshotFedBackWithItsDerivativesContinuesAsARestartWouldWithViscosityAndEnergy) {
+  // initial_conditions.derivatives: file takes the accelerations, rates and step limit the snapshot
+  // holds (as --restart does) instead of recomputing them from the full-step velocity.
+  SharedDir dir;
+  const GatheredParticles whole = runSod(sodOverrides(kFullPhysics), dir / "whole");
+  const GatheredParticles again = continueFromSnapshot(kFullPhysics, dir / "whole", dir / "again", "file");
+  if (worldRank() != 0) return;
+  ASSERT_FALSE(whole.id.empty());
+  ASSERT_EQ(whole.id, again.id);
+  const double diff = largestDifference(whole, again);
+  EXPECT_LE(diff, 1e-12);
+  std::printf("start from step %d with its derivatives (viscosity, energy): largest relative difference %g\n", kN,
+              diff);
+}
+
+TEST(IcFile, SnapshotFedBackWithItsDerivativesContinuesAVariableSmoothingLengthRun) {
+  SharedDir dir;
+  const std::vector<std::string> variableH = {"smoothing_length={mode: variable, eta: 1.2}", "time.dt=0.001"};
+  std::vector<std::string> o = sodOverrides(kFullPhysics);
+  o.insert(o.end(), variableH.begin(), variableH.end());
+  const GatheredParticles whole = runSod(o, dir / "whole");
+  const GatheredParticles again = continueFromSnapshot(kFullPhysics, dir / "whole", dir / "again", "file", variableH);
+  if (worldRank() != 0) return;
+  ASSERT_EQ(whole.id, again.id);
+  double worstH = 0;
+  for (std::size_t i = 0; i < whole.id.size(); ++i)
+    worstH = std::max(worstH, std::fabs(whole.h[i] - again.h[i]) / whole.h[i]);
+  const double diff = std::max(largestDifference(whole, again), worstH);
+  EXPECT_LE(diff, 1e-12);
+  std::printf("start from step %d with its derivatives (variable h): largest relative difference %g\n", kN, diff);
+}
+
+TEST(IcFile, DerivativesFromFileNeedTheFileBuilderAndASnapshotOfThisPhysics) {
+  SharedDir dir;
+  {  // lattices: nothing to take derivatives from
+    ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/sod_cubic_spline.yaml");
+    t.applyOverride("initial_conditions.derivatives=file");
+    EXPECT_THROW(
+        {
+          try {
+            Simulation sim(MPI_COMM_WORLD, t, kQuietNoOutput);
+          } catch (const SceneError& e) {
+            EXPECT_NE(std::string(e.what()).find("initial_conditions.derivatives"), std::string::npos) << e.what();
+            throw;
+          }
+        },
+        SceneError);
+  }
+  // a file written by h5py (no accelerations) cannot give them
+  writeIcFile(dir / "plain.h5", {latticeGroup(4)});
+  ParamTree tree =
+      ParamTree::fromString(scene2d(dir / "plain.h5", "  material: gas\n  derivatives: file\n"), "ic_scene.yaml");
+  EXPECT_THROW(
+      {
+        try {
+          Simulation sim(MPI_COMM_WORLD, tree, kQuietNoOutput);
+        } catch (const SceneError& e) {
+          EXPECT_NE(std::string(e.what()).find("derivatives"), std::string::npos) << e.what();
+          throw;
+        }
+      },
+      SceneError);
 }
 
 // ------------------------------------------------------------------ (3) bad inputs

@@ -12,6 +12,7 @@
 
 #include "sph/analysis/ExactRiemann.hpp"
 #include "sph/analysis/SteadyState.hpp"
+#include "sph/analysis/Watchdog.hpp"
 #include "sph/core/GatheredParticles.hpp"
 #include "sph/core/Particles.hpp"
 #include "sph/io/Params.hpp"
@@ -139,9 +140,16 @@ class Simulation {
   double lastImbalance_ = 1.0;
   long rebalances_ = 0;
   void restart(const std::string& path);
+  /// initial_conditions.derivatives: file: the accelerations, rates and stability limit of the
+  /// snapshot the particles were read from, so the run continues it as --restart would (from t = 0).
+  void adoptDerivativesFrom(const std::string& path);
+  std::string initialConditionFile_;  ///< builder: file: the file read, else empty
   double lastGoodTime_ = 0.0;
   long lastGoodStep_ = 0;
   Particles lastGood_;  ///< the owned particles before the step in progress (written if it blows up)
+  RunWatchdog watchdog_;  ///< conservation, speed and domain checks at a cadence (src/analysis/Watchdog.cpp)
+  /// The neighbour search failed on this rank (message): reported by every rank at the next checkFinite.
+  std::string neighbourFailure_;
   /// Halo exchange and neighbour lists for the current positions (collective). With
   /// neighbours.skin > 0 and `rebuild` false: the halo's Kinematics fields refreshed and the kept
   /// candidate lists re-evaluated instead.
@@ -180,6 +188,8 @@ class Simulation {
   void printStart() const;
   /// step() with the failure handling: the last good state (or the state at a refused fixed step) is written.
   void stepOrWriteLastGoodState();
+  /// The watchdog's check when due; on a failure the last state that passed is written, then it throws.
+  void watchOrWriteLastGoodState(bool due);
   /// A signal or the wall-clock limit: checkpoint; true when the run must stop here. The same
   /// reduction carries rank 0's decision whether a progress line is due (progressDue_).
   bool checkpointIfStopRequested(double wallStart);

@@ -26,6 +26,12 @@ Simulation::Simulation(MPI_Comm comm, ParamTree& params, RunOptions options)
   if (implicit) integrator_ = KickDriftKick([this](double halfStep) { implicitHalfStep(halfStep); });
 
   buildParticles(root);
+  const ParamNode initialConditions = root.child("initial_conditions");
+  const bool derivativesFromFile = initialConditions.choice("derivatives", "compute", {"compute", "file"}) == "file";
+  if (derivativesFromFile && initialConditionFile_.empty())
+    initialConditions.fail("derivatives",
+                           "is 'file', but the particles were not read from a file (initial_conditions.builder: file)");
+  watchdog_ = RunWatchdog(comm_, parseWatchdogConfig(root), scene_, terms_);  // reads `watchdog`
   params.checkAllUsed();
   PeriodicBox box;
   box.lo = scene_.domainMin;
@@ -43,9 +49,17 @@ Simulation::Simulation(MPI_Comm comm, ParamTree& params, RunOptions options)
     restart(options_.restartFrom);  // the stored derivatives and step limit continue the run exactly
     return;
   }
-  computeDerivatives();
-  limit_ = collectLimit();
-  minLimit_ = limit_;
+  if (derivativesFromFile) {
+    try {
+      adoptDerivativesFrom(initialConditionFile_);  // the file's derivatives and step limit continue its run
+    } catch (const std::runtime_error& e) {
+      initialConditions.fail("derivatives", std::string("is 'file', but ") + e.what());
+    }
+  } else {
+    computeDerivatives();
+    limit_ = collectLimit();
+    minLimit_ = limit_;
+  }
   if (scene_.time.mode == TimeConfig::Mode::Fixed && scene_.time.dt > limit_.dt) {
     std::ostringstream msg;
     msg << "key 'time.dt' in " << scene_.file << ": the fixed step " << scene_.time.dt << " " << scene_.units.time
@@ -93,6 +107,7 @@ std::shared_ptr<const StateLayout> Simulation::buildTerms(ParamNode root) {
 void Simulation::buildParticles(ParamNode root) {
   // Every rank builds the same initial particles; each keeps those its slab owns.
   const InitialParticles all = buildInitialConditions(root.child("initial_conditions"), scene_);
+  initialConditionFile_ = all.sourceFile;
   decomposition_ = makeDecomposition(all.pos, std::vector<double>(all.size(), 1.0));
   const int d = scene_.dimension;
   for (std::size_t k = 0; k < all.size(); ++k) {
@@ -219,12 +234,26 @@ void Simulation::buildNeighbours(bool rebuild) {
   grid.origin = scene_.domainMin;
   grid.cellSize = reach;
   grid.dimension = scene_.dimension;
-  if (skin <= 0.0) {
-    buildNeighbourList(fluid_, scene_.kernel, grid, neighbours_);
-    return;
+  // A search that fails on one rank (particles spread far beyond h) must not end that rank alone:
+  // it leaves empty lists, the step goes on collectively, and checkFinite reports it on every rank.
+  try {
+    if (skin <= 0.0) {
+      buildNeighbourList(fluid_, scene_.kernel, grid, neighbours_);
+      return;
+    }
+    buildNeighbourList(fluid_, scene_.kernel, grid, candidates_, skin);
+    refreshNeighbourList(fluid_, scene_.kernel, scene_.dimension, candidates_, neighbours_);
+  } catch (const std::runtime_error& e) {
+    if (neighbourFailure_.empty()) neighbourFailure_ = e.what();
+    for (NeighbourList* list : {&neighbours_, &candidates_}) {
+      list->offset.assign(fluid_.nOwned + 1, 0);
+      list->index.clear();
+      list->W.clear();
+      list->G.clear();
+      list->selfW.assign(fluid_.nOwned, 0.0);
+    }
+    if (skin <= 0.0) return;
   }
-  buildNeighbourList(fluid_, scene_.kernel, grid, candidates_, skin);
-  refreshNeighbourList(fluid_, scene_.kernel, scene_.dimension, candidates_, neighbours_);
   positionsAtBuild_.assign(fluid_.pos.begin(), fluid_.pos.begin() + static_cast<long>(fluid_.nOwned));
   hAtBuild_.assign(fluid_.h.begin(), fluid_.h.begin() + static_cast<long>(fluid_.nOwned));
   neighboursValid_ = true;
@@ -360,34 +389,40 @@ void Simulation::step() {
 }
 
 void Simulation::checkFinite() const {
-  std::string problem;
-  const bool hasEnergy = fluid_.has(Field::InternalEnergy), hasEnergyRate = fluid_.has(Field::InternalEnergyRate);
-  for (std::size_t i = 0; i < fluid_.nOwned && problem.empty(); ++i) {
+  // The failing particle of smallest id on this rank (so the diagnosis is the same on any rank count).
+  const bool hasEnergy = fluid_.has(Field::InternalEnergy);
+  std::size_t first = fluid_.nOwned;
+  const char* problem = nullptr;
+  for (std::size_t i = 0; i < fluid_.nOwned; ++i) {
     const bool finite = std::isfinite(fluid_.pos[i].x + fluid_.pos[i].y + fluid_.pos[i].z) &&
                         std::isfinite(fluid_.vel[i].x + fluid_.vel[i].y + fluid_.vel[i].z) &&
                         std::isfinite(fluid_.rho[i]) && (!hasEnergy || std::isfinite(fluid_.u[i])) &&
                         std::isfinite(fluid_.pressure[i]);
-    if (!finite) problem = "a non-finite position, velocity, density, energy or pressure";
-    else if (!(fluid_.rho[i] > 0)) problem = "a non-positive density";
-    else if (hasEnergy && fluid_.u[i] < 0) problem = "a negative internal energy";
-    if (!problem.empty()) {
-      std::ostringstream where;
-      where << " on particle id " << fluid_.id[i] << " (rank " << rank_ << ") at x = (" << fluid_.pos[i].x << ", "
-            << fluid_.pos[i].y << ", " << fluid_.pos[i].z << ") " << scene_.units.length << ": rho = " << fluid_.rho[i]
-            << ", p = " << fluid_.pressure[i];
-      if (hasEnergy) where << ", e = " << fluid_.u[i];
-      if (hasEnergyRate) where << ", de/dt = " << fluid_.dudt[i];
-      problem += where.str();
-    }
+    if (finite && fluid_.rho[i] > 0 && !(hasEnergy && fluid_.u[i] < 0)) continue;
+    if (first < fluid_.nOwned && fluid_.id[first] < fluid_.id[i]) continue;
+    first = i;
+    problem = !finite                ? "a non-finite position, velocity, density, energy or pressure"
+              : !(fluid_.rho[i] > 0) ? "a non-positive density"
+                                     : "a negative internal energy";
   }
-  int bad = problem.empty() ? 0 : 1, anyBad = 0;
-  MPI_Allreduce(&bad, &anyBad, 1, MPI_INT, MPI_MAX, comm_);
-  if (anyBad) {
-    std::ostringstream msg;
-    msg << "the run blew up at step " << step_ << ", t = " << time_ << " " << scene_.units.time << ": "
-        << (problem.empty() ? std::string("see the other ranks' messages") : problem);
+  // One reduction carries both this check and a failed neighbour search on any rank.
+  int local[2] = {first < fluid_.nOwned ? 1 : 0, neighbourFailure_.empty() ? 0 : 1}, global[2] = {0, 0};
+  MPI_Allreduce(local, global, 2, MPI_INT, MPI_MAX, comm_);
+  if (!global[0] && !global[1]) return;
+  std::ostringstream msg;
+  if (global[1]) {  // the first failing rank's message (the search's own words), on every rank
+    const std::string what = firstAcrossRanks(comm_, !neighbourFailure_.empty(), static_cast<std::uint64_t>(rank_),
+                                              "on rank " + std::to_string(rank_) + ": " + neighbourFailure_);
+    msg << "the neighbour search failed in step " << step_ << " (t = " << time_ << " " << scene_.units.time
+        << " at its end) " << what;
     throw CollectiveError(msg.str());
   }
+  const bool have = first < fluid_.nOwned;
+  const std::string where =
+      firstAcrossRanks(comm_, have, have ? fluid_.id[first] : 0,
+                       have ? std::string(problem) + " on " + describeParticle(fluid_, first, rank_, scene_) : "");
+  msg << "the run blew up at step " << step_ << ", t = " << time_ << " " << scene_.units.time << ": " << where;
+  throw CollectiveError(msg.str());
 }
 
 }  // namespace sph

@@ -1,10 +1,12 @@
-// SimulationRestart: continuing a run from a snapshot (the newest complete one of a directory),
-// and the stop requests that signals and wall-clock limits make.
+// SimulationRestart: continuing a run from a snapshot (the newest complete one of a directory, or
+// the initial-condition file with initial_conditions.derivatives: file), and the stop requests that
+// signals and wall-clock limits make.
 #include <dirent.h>
 
 #include <algorithm>
 #include <cmath>
 #include <csignal>
+#include <numeric>
 #include <sstream>
 #include <type_traits>
 
@@ -135,6 +137,59 @@ void Simulation::restart(const std::string& requested) {
     buildImplicitNeighbours();  // the first implicit half step needs the neighbour lists
   if (rank_ == 0)
     std::printf("restart from %s: t = %.9g %s, step %ld\n", path.c_str(), time_, scene_.units.time.c_str(), step_);
+}
+
+void Simulation::adoptDerivativesFrom(const std::string& path) {
+  const std::shared_ptr<const StateLayout> layout = fluid_.layoutPtr();
+  const SnapshotContents snap = readSnapshot(comm_, path, layout, true);  // every field a restart needs
+  Particles all(layout);
+  for (std::size_t i = 0; i < snap.fluid.size(); ++i) all.appendFrom(snap.fluid, i);
+  for (std::size_t i = 0; i < snap.boundary.size(); ++i) all.appendFrom(snap.boundary, i);
+  // The file builder numbered the particles in the order of their ParticleIDs: particle k of this
+  // run is the file's particle with the k-th smallest id.
+  std::vector<std::size_t> byId(all.size());
+  std::iota(byId.begin(), byId.end(), std::size_t{0});
+  std::sort(byId.begin(), byId.end(), [&](std::size_t a, std::size_t b) { return all.id[a] < all.id[b]; });
+  for (std::size_t k = 1; k < byId.size(); ++k)
+    if (all.id[byId[k]] == all.id[byId[k - 1]])
+      throw std::runtime_error("'" + path + "' holds ParticleIDs " + std::to_string(all.id[byId[k]]) +
+                               " twice: the particles cannot be matched to the derivatives");
+  if (all.size() != census_.count)
+    throw std::runtime_error("'" + path + "' holds " + std::to_string(all.size()) + " particles, the scene " +
+                             std::to_string(census_.count));
+  // What the builder did not set: the derivatives and the other restart fields (pressure, rates,
+  // drift corrections, the terms' own restart fields), row by row from the file's particle.
+  auto setByBuilder = [](Field f) {
+    return f == Field::Id || f == Field::Position || f == Field::Velocity || f == Field::Mass ||
+           f == Field::SmoothingLength || f == Field::InternalEnergy || f == Field::Material || f == Field::Density;
+  };
+  const std::size_t n = fluid_.nOwned;
+  for (int k = 0; k < kFieldCount; ++k) {
+    const Field f = static_cast<Field>(k);
+    if (!fluid_.has(f) || !fieldSpec(f).restart || setByBuilder(f)) continue;
+    visitCoreField(fluid_, f, [&](auto& column) {
+      visitCoreField(all, f, [&](const auto& from) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(from)>, std::decay_t<decltype(column)>>)
+          for (std::size_t i = 0; i < n; ++i) column[i] = from[byId[static_cast<std::size_t>(fluid_.id[i])]];
+      });
+    });
+  }
+  for (std::size_t e = 0; e < layout->extras.size(); ++e) {
+    if (!layout->extras[e].restart) continue;
+    const std::size_t c = static_cast<std::size_t>(layout->extras[e].components);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t from = byId[static_cast<std::size_t>(fluid_.id[i])];
+      for (std::size_t a = 0; a < c; ++a) fluid_.extra[e][i * c + a] = all.extra[e][from * c + a];
+    }
+  }
+  limit_.dt = extra(snap.header, "RestartStabilityLimit", path);
+  limit_.limit = "initial-condition file";
+  minLimit_ = limit_;
+  if (integrator_.hasImplicitTerms())
+    buildImplicitNeighbours();  // the first implicit half step needs the neighbour lists
+  if (rank_ == 0 && !options_.quiet)
+    std::printf("derivatives and stability limit (%.6g %s) from %s (step %ld, t = %.9g %s of its run)\n", limit_.dt,
+                scene_.units.time.c_str(), path.c_str(), snap.header.step, snap.header.time, scene_.units.time.c_str());
 }
 
 }  // namespace sph

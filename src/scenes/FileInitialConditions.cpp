@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <numeric>
 #include <sstream>
 
@@ -298,6 +299,29 @@ InitialParticles IcFileReader::build() {
   }
 
   InitialParticles out;
+  out.sourceFile = path_;
+  {
+    // For messages about the k-th particle (the overlap check): its row, group and ParticleIDs.
+    struct Origin {
+      std::vector<Row> rows;
+      std::vector<std::string> groupNames;
+      std::vector<bool> hasIds;
+      std::string path;
+    };
+    auto origin = std::make_shared<Origin>();
+    origin->rows = rows;
+    for (const RawGroup& g : groups) {
+      origin->groupNames.push_back(g.name);
+      origin->hasIds.push_back(g.ids.present());
+    }
+    origin->path = path_;
+    out.beginSource(s_, "file", kFileOverlapFraction, [origin](std::size_t k) {
+      const Row& r = origin->rows[k];
+      return "row " + std::to_string(r.index) + " of " + origin->groupNames[r.group] +
+             (origin->hasIds[r.group] ? " (ParticleIDs " + std::to_string(r.id) + ")" : "") + " of file '" +
+             origin->path + "'";
+    });
+  }
   const std::size_t nMaterials = scene_.materials.size();
   for (const Row& row : rows) {
     const RawGroup& g = groups[row.group];
@@ -392,7 +416,9 @@ InitialParticles IcFileReader::build() {
     if (!g.boundary && material.eos->usesInternalEnergy() && !(e > 0))
       fail(g.u.present() ? "file" : "internal_energy", who + " has internal energy " + std::to_string(e) +
                                                            ": material '" + material.name + "' needs a positive one");
-    out.add(x, v, m, rho, e, mat, g.boundary);
+    // A file's particles carry no placement spacing: the spacing of their volume stands for it.
+    const double volumeSpacing = std::pow(m / rho, 1.0 / static_cast<double>(dim));
+    out.add(x, v, m, rho, e, mat, g.boundary, Vec3{volumeSpacing, volumeSpacing, volumeSpacing});
     if (hFrom == "file" && !g.h.present())
       fail("smoothing_length", "is 'file', but " + g.name + " has no SmoothingLengths");
     // The file's h is the initial h of a variable-h scene unless the scene sets one (smoothing_length.initial).
