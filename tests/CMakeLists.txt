@@ -72,6 +72,15 @@ endif()
 # python_ecosystem: swiftsimio and yt open the solver's 1D, 2D and 3D snapshots unchanged (densities
 # with their units and values, a yt particle plot and a 3D SlicePlot); exits 77 (skipped, saying
 # why) without swiftsimio or yt (bash tools/install_deps.sh --python installs them).
+# python_stokes_reference: the finite-element Stokes reference of the sinking blob (Taylor-Hood
+# against an exact solution, against a stream-function solve); exits 77 (skipped) without scikit-fem.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME python_stokes_reference
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_stokes_reference.py)
+  set_tests_properties(python_stokes_reference PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
+endif()
+
 if(Python3_Interpreter_FOUND)
   add_test(NAME python_ecosystem
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_ecosystem.py $<TARGET_FILE:sph>)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # install_deps.sh: install (idempotently) the Debian packages the solver builds with, and, with
 # --python, the Python packages the figures and the Python tests need (numpy, h5py, matplotlib,
-# swiftsimio, yt) and this checkout's package python/sph (pip install -e, so python3 -m sph.NAME runs
+# swiftsimio, yt, scikit-fem) and this checkout's package python/sph (pip install -e, so python3 -m sph.NAME runs
 # from any directory). Skips what is already installed.
 set -euo pipefail
 packages=(build-essential cmake libopenmpi-dev openmpi-bin libhdf5-openmpi-dev libmetis-dev
@@ -27,6 +27,10 @@ if [ "${1:-}" = "--python" ]; then
       2>/dev/null ||
     python3 -m pip install -q swiftsimio yt "numpy<2.4" ||
     python3 -m pip install -q --break-system-packages swiftsimio yt "numpy<2.4"
+  # scikit-fem (with scipy): the finite-element Stokes reference of the sinking blob (sph.stokes_reference).
+  python3 -c "import skfem, scipy" 2>/dev/null ||
+    python3 -m pip install -q scikit-fem ||
+    python3 -m pip install -q --break-system-packages scikit-fem
   # The package python/sph (python3 -m sph.plot_sod ...), editable: skipped when this checkout's is importable.
   pkg="$(cd "$(dirname "${BASH_SOURCE[0]}")/../python" && pwd)"
   (cd / && python3 -c 'import os, sys, sph; sys.exit(os.path.realpath(os.path.dirname(sph.__file__)) != sys.argv[1])' \
