@@ -163,17 +163,35 @@ void ArtificialViscosity::voteTimeStep(const PhysicsContext& ctx, TimeStepVote& 
 void EnergyEquation::compute(PhysicsContext& ctx) {
   Particles& p = ctx.fluid;
   const NeighbourList& nl = ctx.neighbours;
+  const bool lagrangian = form_ == Form::Lagrangian;
   for (std::size_t i = 0; i < p.nOwned; ++i) {
     const double pi = p.pressure[i] / (p.rho[i] * p.rho[i]);
     double dudt = 0.0;
-    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
-      const std::uint32_t j = pair.j;
-      const double pj = p.pressure[j] / (p.rho[j] * p.rho[j]);
-      const Vec3 vij = p.velPred[i] - p.velPred[j];
-      dudt += 0.5 * p.mass[j] * (pi + pj) * pair.G * dot(vij, pair.xij);
-    });
+    if (lagrangian) {
+      // (p_i/rho_i^2) sum_j m_j v_ij . grad_i W_ij (Price 2012, eq. 35 with Omega = 1)
+      forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+        dudt += p.mass[pair.j] * pair.G * dot(p.velPred[i] - p.velPred[pair.j], pair.xij);
+      });
+      dudt *= pi;
+    } else {
+      forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+        const std::uint32_t j = pair.j;
+        const double pj = p.pressure[j] / (p.rho[j] * p.rho[j]);
+        const Vec3 vij = p.velPred[i] - p.velPred[j];
+        dudt += 0.5 * p.mass[j] * (pi + pj) * pair.G * dot(vij, pair.xij);
+      });
+    }
     p.dudt[i] += dudt;
   }
+}
+
+void EnergyEquation::voteTimeStep(const PhysicsContext& ctx, TimeStepVote& vote) const {
+  if (!energyRateLimit_) return;
+  const Particles& p = ctx.fluid;
+  double best = vote.dt;
+  for (std::size_t i = 0; i < p.nOwned; ++i)
+    if (!p.isBoundary[i] && p.dudt[i] < 0.0 && p.u[i] > 0.0) best = std::min(best, p.u[i] / -p.dudt[i]);
+  vote.offer(best, "energy_rate");
 }
 
 }  // namespace sph

@@ -83,7 +83,13 @@ const std::map<std::string, Factory>& factories() {
          return std::make_unique<ArtificialConductivity>(
              scene.materialCoefficient("conductivity_alpha", p.nonNegative("alpha", 1.0)));
        }},
-      {"energy_equation", [](const ParamNode&, const SceneConfig&) { return std::make_unique<EnergyEquation>(); }},
+      {"energy_equation",
+       [](const ParamNode& p, const SceneConfig&) {
+         const bool lagrangian = p.choice("form", "symmetric", {"symmetric", "lagrangian"}) == "lagrangian";
+         return std::make_unique<EnergyEquation>(
+             lagrangian ? EnergyEquation::Form::Lagrangian : EnergyEquation::Form::Symmetric,
+             p.get<bool>("energy_rate_limit", false));
+       }},
       {"laminar_viscosity",
        [](const ParamNode& p, const SceneConfig& scene) {
          const std::string f = p.choice("formulation", "morris", {"morris", "strain_rate"});

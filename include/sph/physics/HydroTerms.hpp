@@ -108,11 +108,24 @@ class ArtificialViscosity final : public PhysicsTerm {
   std::vector<double> muMax_;  ///< per owned particle, max_j |mu_ij| of the last compute
 };
 
-/// Energy equation, de_i/dt = 1/2 sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2) v_ij . grad_i W_ij
-/// (Monaghan 1992, eq. 2.23 symmetrised; Liu & Liu 2003, eq. 4.43). Switching it on makes the
-/// integrator evolve e.
+/// Energy equation. `form: symmetric` (default): de_i/dt = 1/2 sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2)
+/// v_ij . grad_i W_ij (Monaghan 1992, eq. 2.23 symmetrised; Liu & Liu 2003, eq. 4.43).
+/// `form: lagrangian`: de_i/dt = (p_i/rho_i^2) sum_j m_j v_ij . grad_i W_ij, the energy equation that
+/// follows from the SPH Lagrangian with the symmetric pressure gradient (Springel & Hernquist 2002,
+/// MNRAS 333:649, eq. 8 with f_i = 1; Price 2012, J. Comput. Phys. 231:759, eq. 35 with Omega = 1):
+/// de_i = (p_i/rho_i^2) d rho_i, the first law for each particle, so a particle cools only by its
+/// own pressure. Both conserve the total energy with the pressure gradient above; the symmetric form
+/// cools a cold particle next to a hot one at a rate set by the hot pressure, which drives its e
+/// negative in the first steps of a strong shock (Toro's test 3, pressure ratio 1e5).
+/// `energy_rate_limit: true` adds the step limit dt <= e_i / |de_i/dt| over the particles that cool
+/// (de_i/dt < 0, the total rate of every term), so that with Courant number C < 1 no particle loses
+/// more than the fraction C of its energy in a step and e stays positive.
+/// Switching the term on makes the integrator evolve e.
 class EnergyEquation final : public PhysicsTerm {
  public:
+  enum class Form { Symmetric, Lagrangian };
+  explicit EnergyEquation(Form form = Form::Symmetric, bool energyRateLimit = false)
+      : form_(form), energyRateLimit_(energyRateLimit) {}
   std::string name() const override { return "energy_equation"; }
   Stage stage() const override { return Stage::Force; }
   /// The integrator evolves e with this rate.
@@ -120,6 +133,12 @@ class EnergyEquation final : public PhysicsTerm {
     state.evolves(Field::InternalEnergy, Field::PredictedInternalEnergy, Field::InternalEnergyRate);
   }
   void compute(PhysicsContext& ctx) override;
+  /// With `energy_rate_limit`: dt <= e_i / |de_i/dt| where de_i/dt < 0 ("energy_rate").
+  void voteTimeStep(const PhysicsContext& ctx, TimeStepVote& vote) const override;
+
+ private:
+  Form form_;
+  bool energyRateLimit_;
 };
 
 }  // namespace sph
