@@ -26,6 +26,8 @@ RunSummary Simulation::run() {
   runStartTime_ = time_;
   lastProgressWall_ = wallStart;
   if (options_.writeOutput) openOutputs();
+  watchdog_.start(fluid_, step_, time_);  // the totals of this segment's first state (one reduction)
+  if (options_.writeOutput && scene_.output.lastGoodState) watchdog_.keepPassedState(fluid_);
   printStart();
   const double endTol = 1e-12 * scene_.time.end;
   const long firstStep = step_;  // throughput counts the steps of this invocation (a restart starts later)
@@ -44,9 +46,12 @@ RunSummary Simulation::run() {
     const bool output = snapshotDue();
     const bool steady = steadyStateReached();
     const bool last = steady || !more();
-    if (options_.writeOutput && output && !last) writeSnapshotNow();
     const long every = scene_.time.progressEvery;
-    if (progressDue_ || (every > 0 && step_ % every == 0) || last) printProgress(wallStart, firstStep);
+    const bool progress = progressDue_ || (every > 0 && step_ % every == 0) || last;
+    // Checked before anything is written or printed: at outputs, progress lines, every N steps.
+    watchOrWriteLastGoodState(output || progress || watchdog_.due(step_));
+    if (options_.writeOutput && output && !last) writeSnapshotNow();
+    if (progress) printProgress(wallStart, firstStep);
     if (steady) break;
   }
   if (options_.writeOutput) writeSnapshotNow();  // the final state is always written
@@ -85,6 +90,7 @@ void Simulation::printStart() const {
               scene_.file.c_str(), static_cast<unsigned long long>(census_.count), scene_.dimension,
               scene_.kernel.describe().c_str(), ranks_, ranks_ > 1 ? "s" : "", decomposition_->describe().c_str());
   std::printf("particle state: %s\n", fluid_.layout().describe().c_str());
+  std::printf("%s\n", watchdog_.describe().c_str());
   std::printf("stability limit at the start (t = %.6g %s): %.4g %s (%s)\n", time_, scene_.units.time.c_str(), limit_.dt,
               scene_.units.time.c_str(), limit_.limit.c_str());
 }
@@ -97,8 +103,9 @@ void Simulation::stepOrWriteLastGoodState() {
     if (options_.writeOutput) writeSnapshotNow();
     throw;
   } catch (const CollectiveError& e) {
-    // A blow-up: write the state before the failing step, then report.
-    if (options_.writeOutput && lastGood_.size() > 0) {
+    // A blow-up: write the state before the failing step, then report. (The flag, not the copy's
+    // size, decides: a rank may own no particle, and the write is collective.)
+    if (options_.writeOutput && scene_.output.lastGoodState) {
       std::swap(fluid_, lastGood_);
       std::swap(time_, lastGoodTime_);
       std::swap(step_, lastGoodStep_);
@@ -111,17 +118,42 @@ void Simulation::stepOrWriteLastGoodState() {
   }
 }
 
+void Simulation::watchOrWriteLastGoodState(bool due) {
+  if (!due || !watchdog_.enabled()) return;
+  const bool keep = options_.writeOutput && scene_.output.lastGoodState;
+  try {
+    watchdog_.check(fluid_, step_, time_);
+  } catch (const WatchdogError&) {
+    // Write the newest state that passed every check (drift builds up over steps, so the state
+    // before this step need not be good), then report.
+    if (keep) {
+      std::swap(fluid_, watchdog_.passedState());
+      step_ = watchdog_.lastPassedStep();
+      time_ = watchdog_.lastPassedTime();
+      writeSnapshotNow();
+      if (rank_ == 0)
+        std::fprintf(stderr, "sph: the last state that passed the watchdog (step %ld, t = %.9g %s) is in %s\n", step_,
+                     time_, scene_.units.time.c_str(),
+                     snapshotFileName(scene_.output.directory, snapshotIndex_ - 1).c_str());
+    }
+    throw;
+  }
+  if (keep) watchdog_.keepPassedState(fluid_);
+}
+
 bool Simulation::checkpointIfStopRequested(double wallStart) {
   // A signal (SIGTERM, SIGUSR1 from Slurm) or the wall-clock budget: checkpoint and stop.
   // The same reduction carries rank 0's decision that a progress line is due (time.progress_seconds
   // of wall clock since the last one), so that every rank agrees without a collective of its own.
   const double now = MPI_Wtime();
-  int local[2] = {stopRequested() ? 1 : 0, 0}, global[2] = {0, 0};
+  // And the watchdog's alarm: a rank saw one of its particles too fast or outside the domain.
+  int local[3] = {stopRequested() ? 1 : 0, 0, watchdog_.localAlarm(fluid_) ? 1 : 0}, global[3] = {0, 0, 0};
   if (options_.wallClockLimit > 0 && now - wallStart > options_.wallClockLimit) local[0] = 2;
   if (rank_ == 0 && !options_.quiet && now - lastProgressWall_ >= scene_.time.progressSeconds) local[1] = 1;
-  MPI_Allreduce(local, global, 2, MPI_INT, MPI_MAX, comm_);
+  MPI_Allreduce(local, global, 3, MPI_INT, MPI_MAX, comm_);
   const int stop = global[0];
   progressDue_ = global[1] != 0;
+  watchdog_.setAlarm(global[2] != 0);
   if (!stop) return false;
   const double endTol = 1e-12 * scene_.time.end;
   const bool finished = !(time_ < scene_.time.end - endTol && step_ < scene_.time.maxSteps);
@@ -228,6 +260,7 @@ void Simulation::printSummary(const RunSummary& summary) const {
   if (scene_.neighbours.skin > 0.0)
     std::printf("neighbour lists (skin %.4g %s) built %ld times in %ld steps\n", scene_.neighbours.skin,
                 scene_.units.length.c_str(), neighbourBuilds_, summary.stepsRun);
+  if (!watchdog_.report().empty()) std::printf("%s\n", watchdog_.report().c_str());
   std::printf("smallest stability limit over the run: %.4g %s (%s)\n", summary.smallestLimit, scene_.units.time.c_str(),
               summary.smallestLimitName.c_str());
   for (const auto& term : terms_) {
