@@ -2,14 +2,18 @@
 // filling boxes, each with its material, density, thermal state and velocity).
 #include "sph/scenes/InitialConditions.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
+
+#include "sph/scenes/GeometryChecks.hpp"
 
 namespace sph {
 
 void InitialParticles::add(const Vec3& x, const Vec3& v, double m, double density, double energy, int mat,
-                           bool boundary) {
+                           bool boundary, const Vec3& placedSpacing) {
   pos.push_back(x);
   vel.push_back(v);
   mass.push_back(m);
@@ -18,6 +22,21 @@ void InitialParticles::add(const Vec3& x, const Vec3& v, double m, double densit
   h.push_back(0.0);
   material.push_back(mat);
   isBoundary.push_back(boundary ? 1 : 0);
+  spacing.push_back(placedSpacing);
+}
+
+void InitialParticles::beginSource(const ParamNode& node, const std::string& key, double overlapFraction,
+                                   std::function<std::string(std::size_t)> describe) {
+  sources.push_back({size(), node, key, overlapFraction, std::move(describe)});
+}
+
+const ParticleSource& InitialParticles::sourceOf(std::size_t k) const {
+  // The last source whose first particle is at most k.
+  const auto after = std::upper_bound(sources.begin(), sources.end(), k,
+                                      [](std::size_t id, const ParticleSource& s) { return id < s.first; });
+  if (after == sources.begin())
+    throw std::logic_error("InitialParticles: particle " + std::to_string(k) + " has no source");
+  return *(after - 1);
 }
 
 namespace {
@@ -56,6 +75,7 @@ InitialParticles buildInitialConditions(const ParamNode& section, const SceneCon
   if (particles.size() == 0) section.fail("builder", "the initial conditions hold no particles");
   if (section.has("regions")) applyMaterialRegions(section.child("regions"), scene, particles);
   if (section.has("boundaries")) addBoundaryLines(section.child("boundaries"), scene, particles);
+  checkGeometry(particles, scene);
   return particles;
 }
 
@@ -121,11 +141,21 @@ void addBoundaryLines(const ParamNode& list, const SceneConfig& scene, InitialPa
     const double mass = line.positive("mass");
     Vec3 v;
     for (std::size_t a = 0; a < d; ++a) v[static_cast<int>(a)] = velocity[a];
+    double length2 = 0.0;
+    for (std::size_t a = 0; a < d; ++a) length2 += (to[a] - from[a]) * (to[a] - from[a]);
+    if (count > 1 && !(length2 > 0))
+      line.fail("to", "equals from: the " + std::to_string(count) + " particles of the line would lie on one point");
+    // The line's spacing; a single particle's is that of its volume, (m / rho)^(1/d).
+    const double spacing = count > 1 ? std::sqrt(length2) / static_cast<double>(count - 1)
+                                     : std::pow(mass / density, 1.0 / static_cast<double>(d));
+    out.beginSource(list, std::to_string(li), kPlacedOverlapFraction,
+                    [count](std::size_t k) { return "point " + std::to_string(k) + " of " + std::to_string(count); });
     for (long k = 0; k < count; ++k) {
       const double f = count == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(count - 1);
       Vec3 x;
-      for (std::size_t a = 0; a < d; ++a) x[static_cast<int>(a)] = from[a] + f * (to[a] - from[a]);
-      out.add(x, v, mass, density, 0.0, mat, true);
+      for (std::size_t a = 0; a < d; ++a)
+        x[static_cast<int>(a)] = k == count - 1 && count > 1 ? to[a] : from[a] + f * (to[a] - from[a]);
+      out.add(x, v, mass, density, 0.0, mat, true, Vec3{spacing, spacing, spacing});
     }
   }
 }
@@ -181,16 +211,31 @@ InitialParticles buildLattices(const ParamNode& section, const SceneConfig& scen
     if (total <= 0) lat.fail("spacing", "the lattice holds no particles (region smaller than the spacing?)");
     for (std::size_t a = 0; a < d; ++a)
       counts[a] = static_cast<long>(latticeCount(lo[a], hi[a], dx[a], offset, includeMax));
-    Vec3 v;
-    for (std::size_t a = 0; a < d; ++a) v[static_cast<int>(a)] = velocity[a];
+    Vec3 v, placed;
+    for (std::size_t a = 0; a < d; ++a) {
+      v[static_cast<int>(a)] = velocity[a];
+      placed[static_cast<int>(a)] = dx[a];
+    }
+    out.beginSource(lattices, std::to_string(li), kPlacedOverlapFraction, [counts, d](std::size_t n) {
+      // Particle n of the lattice is its point (i, j, k), i fastest.
+      std::string text = "point (";
+      const long ijk[3] = {static_cast<long>(n) % counts[0], static_cast<long>(n) / counts[0] % counts[1],
+                           static_cast<long>(n) / (counts[0] * counts[1])};
+      for (std::size_t a = 0; a < d; ++a) text += (a ? ", " : "") + std::to_string(ijk[a]);
+      return text + ") of the lattice";
+    });
     for (long k = 0; k < counts[2]; ++k)
       for (long j = 0; j < counts[1]; ++j)
         for (long i = 0; i < counts[0]; ++i) {
           const long idx[3] = {i, j, k};
           Vec3 x;
-          for (std::size_t a = 0; a < d; ++a)
+          for (std::size_t a = 0; a < d; ++a) {
             x[static_cast<int>(a)] = lo[a] + (offset + static_cast<double>(idx[a])) * dx[a];
-          out.add(x, v, mass, density, energy, mat, boundary);
+            // include_max places the last point on max: exactly, not a rounding error beyond it.
+            if (includeMax && idx[a] == counts[a] - 1 && std::abs(x[static_cast<int>(a)] - hi[a]) <= 1e-9 * dx[a])
+              x[static_cast<int>(a)] = hi[a];
+          }
+          out.add(x, v, mass, density, energy, mat, boundary, placed);
         }
   }
   return out;
