@@ -4,6 +4,13 @@
 #   sbatch slurm/run_requeue.sbatch cases/cavity_seed_morris.yaml [sph options]
 # Slurm sends SIGUSR1 to sph 120 s before the limit (--signal); sph writes a checkpoint and exits
 # with status 75; the script then requeues the job, and the next run continues with --restart.
+# Exit status of sph (README, 'Exit status and signals'): 0 done, 2 bad input, 3 failed (a blow-up,
+# an I/O error such as a full disk: not requeued, it would fail again), 75 checkpoint written
+# (requeued). srun delivers the signal to every rank and returns 75 when they do. With mpirun in
+# place of srun, --signal=USR1@120 does not reach it (it signals job steps; mpirun runs in the batch
+# step): use --signal=B:USR1@120 with `trap 'kill -USR1 $pid' USR1; mpirun ... & pid=$!; wait $pid;
+# wait $pid` (mpirun forwards SIGUSR1; SIGTERM or SIGINT it does not forward: it kills the ranks
+# and returns 1, so the job would not be requeued).
 #SBATCH --job-name=sph-requeue
 #SBATCH --nodes=1
 #SBATCH --ntasks-per-node=2

@@ -2,6 +2,9 @@
 # run_scene.sbatch: run one scene on a cluster with Slurm: N nodes x M ranks, one output folder per job.
 #   sbatch --nodes=1 --ntasks-per-node=2 slurm/run_scene.sbatch cases/sod_cubic_spline.yaml [--set key=value ...]
 # On a laptop the same run is: mpirun -np 2 build/sph cases/sod_cubic_spline.yaml --output output/<name>
+# Exit status (README, 'Exit status and signals'): 0 done, 2 bad input, 3 failed, 75 stopped at a
+# checkpoint (scancel --signal=USR1 JOBID: srun hands it to every rank): continue with --restart
+# on the job's output folder, or use slurm/run_requeue.sbatch, which checkpoints and requeues itself.
 #SBATCH --job-name=sph
 #SBATCH --nodes=1
 #SBATCH --ntasks-per-node=2

@@ -37,8 +37,9 @@ const char* kUsage =
     "                       wall clock, with the % of the end time done and the ETA)\n"
     "  --version            the version of sph (and the git commit it was configured from)\n"
     "  --help, -h           this text\n"
-    "On SIGTERM or SIGUSR1 (what Slurm sends before the time limit) the run writes a checkpoint\n"
-    "and stops.\n"
+    "On SIGTERM, SIGINT (Ctrl-C) or SIGUSR1 (what Slurm sends before the time limit) the run writes\n"
+    "a checkpoint and stops; a second SIGINT or SIGTERM ends it at once. Under mpirun, send SIGUSR1\n"
+    "to mpirun (it forwards it; SIGTERM and SIGINT make mpirun kill the ranks: README, 'Exit status').\n"
     "Exit status: 0 on success, 2 for bad input (scene or command line), 3 when the run fails\n"
     "(blow-up, lost particles, I/O error), 75 when it stopped at a checkpoint (signal or --wall-time).\n";
 
@@ -91,6 +92,42 @@ CommandLine parse(int argc, char** argv) {
   return cl;
 }
 
+/// SIGTERM, SIGINT, SIGUSR1: the first asks the run loop for a checkpoint and a stop (exit 75); a
+/// second SIGINT or SIGTERM (Ctrl-C pressed again) ends the process at once with the default action.
+extern "C" void onStopSignal(int signal) {
+  if (sph::stopRequested() && signal != SIGUSR1) {
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
+  sph::requestStop(signal);
+}
+
+/// A CollectiveError is raised on every rank, but its cause may be known to one rank only (the
+/// others then say "see rank N"): rank 0 prints its own message and every other rank's that differs
+/// from it (neither is part of the other), prefixed with that rank (collective over comm).
+void reportCollectiveError(MPI_Comm comm, int rank, const char* prefix, const std::string& message) {
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  int length = static_cast<int>(message.size());
+  std::vector<int> lengths(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
+  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, comm);
+  std::string all;
+  if (rank == 0) {
+    for (int r = 1; r < ranks; ++r) offsets[r] = offsets[r - 1] + lengths[r - 1];
+    all.resize(static_cast<std::size_t>(offsets[ranks - 1] + lengths[ranks - 1]));
+  }
+  MPI_Gatherv(message.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, comm);
+  if (rank != 0) return;
+  std::fprintf(stderr, "sph: %s: %s\n", prefix, message.c_str());
+  for (int r = 1; r < ranks; ++r) {
+    const std::string theirs = all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lengths[r]));
+    if (message.find(theirs) == std::string::npos && theirs.find(message) == std::string::npos)
+      std::fprintf(stderr, "sph: rank %d: %s\n", r, theirs.c_str());
+  }
+  std::fflush(stderr);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,17 +144,16 @@ int main(int argc, char** argv) {
     } else {
       sph::ParamTree params = sph::ParamTree::fromFile(cl.scene);
       for (const auto& o : cl.overrides) params.applyOverride(o);
-      std::signal(SIGTERM, sph::requestStop);
-      std::signal(SIGUSR1, sph::requestStop);
+      for (int signal : {SIGTERM, SIGINT, SIGUSR1}) std::signal(signal, onStopSignal);
       sph::Simulation sim(MPI_COMM_WORLD, params, cl.options);
       const sph::RunSummary summary = sim.run();
       if (summary.interrupted) status = 75;
     }
   } catch (const sph::SceneError& e) {
-    if (rank == 0) std::fprintf(stderr, "sph: error: %s\n", e.what());
+    reportCollectiveError(MPI_COMM_WORLD, rank, "error", e.what());
     status = 2;
   } catch (const sph::CollectiveError& e) {
-    if (rank == 0) std::fprintf(stderr, "sph: run failed: %s\n", e.what());
+    reportCollectiveError(MPI_COMM_WORLD, rank, "run failed", e.what());
     status = 3;
   } catch (const std::exception& e) {
     // Raised on this rank alone: the others may wait in a collective, so end them all.

@@ -1,8 +1,10 @@
 // SimulationOutput: what a run writes: progress lines, snapshots, text files, the time series, the
 // error file, and the gather of particles on rank 0 (with the errors against an exact solution).
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -13,26 +15,60 @@
 #include "sph/io/Snapshot.hpp"
 
 namespace sph {
+namespace {
+
+/// Rank 0's error ("" if none) raised as a CollectiveError on every rank (collective over comm).
+void raiseRankZeroError(MPI_Comm comm, std::string error) {
+  int length = static_cast<int>(error.size());
+  MPI_Bcast(&length, 1, MPI_INT, 0, comm);
+  if (length == 0) return;
+  error.resize(static_cast<std::size_t>(length));
+  MPI_Bcast(error.data(), length, MPI_CHAR, 0, comm);
+  throw CollectiveError(error);
+}
+
+}  // namespace
 
 void Simulation::writeTextFile(const std::string& name, const std::string& text) const {
-  int ok = 1;
+  // Rank 0 writes `name`.tmp and renames it into place; any failure removes the temporary file and
+  // is raised on every rank with rank 0's reason.
   std::string error;
   if (rank_ == 0) {
     const std::string path = scene_.output.directory + "/" + name;
     const std::string tmp = path + ".tmp";
-    std::ofstream out(tmp);
-    out << text;
-    out.close();
+    errno = 0;
+    std::ofstream out(tmp, std::ios::out | std::ios::trunc);
+    if (out) out << text;
+    if (out) out.flush();
+    if (out) out.close();
     if (!out) {
-      ok = 0;
-      error = "cannot write " + tmp;
-    } else std::filesystem::rename(tmp, path);
+      error = "cannot write '" + tmp + "': " + (errno ? std::strerror(errno) : "I/O error");
+      out.close();
+      std::remove(tmp.c_str());
+    } else {
+      std::error_code ec;
+      std::filesystem::rename(tmp, path, ec);
+      if (ec) {
+        error = "cannot rename '" + tmp + "' to '" + path + "': " + ec.message();
+        std::remove(tmp.c_str());
+      }
+    }
   }
-  MPI_Bcast(&ok, 1, MPI_INT, 0, comm_);
-  if (!ok) throw CollectiveError(rank_ == 0 ? error : "rank 0 could not write " + name);
+  raiseRankZeroError(comm_, error);
 }
 
 void Simulation::writeSnapshotNow() {
+  // timeseries.csv (rank 0's stream, flushed now and then): a write that failed since the last
+  // snapshot (a full disk) ends the run here, on every rank, before the snapshot is attempted.
+  std::string timeSeriesError;
+  if (timeseries_) {
+    errno = 0;
+    timeseries_->flush();
+    if (!*timeseries_)
+      timeSeriesError = "cannot write '" + scene_.output.directory +
+                        "/timeseries.csv': " + (errno ? std::strerror(errno) : "I/O error");
+  }
+  raiseRankZeroError(comm_, timeSeriesError);
   SnapshotHeader header;
   header.time = time_;
   header.step = step_;

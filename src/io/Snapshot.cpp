@@ -3,6 +3,7 @@
 #include "sph/io/Snapshot.hpp"
 
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,7 @@
 #include <type_traits>
 
 #include "SnapshotHdf5.hpp"
+#include "SnapshotWriteStage.hpp"
 #include "sph/io/Xdmf.hpp"
 
 #ifndef SPH_VERSION
@@ -160,7 +162,7 @@ void writeGroup(MPI_Comm comm, const Checker& c, hid_t file, hid_t dxpl, const c
   MPI_Allreduce(&nLocal, &nTotal, 1, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
 
   Handle group;
-  stage(comm, [&] {
+  writeStage(comm, c.file, [&] {
     group = c.make(H5Gcreate2(file, groupName, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
                    std::string("create group ") + groupName);
   });
@@ -183,7 +185,7 @@ void writeGroup(MPI_Comm comm, const Checker& c, hid_t file, hid_t dxpl, const c
     const int rank2 = comps == 1 ? 1 : 2;
     if (i == columns.size() / 2) faultInjectionPoint(c);
     Handle dset, fileSel, memSpace;
-    stage(comm, [&] {
+    writeStage(comm, c.file, [&] {
       const hsize_t dims[2] = {nTotal, static_cast<hsize_t>(comps)};
       Handle space = c.make(H5Screate_simple(rank2, dims, nullptr), H5Sclose, "create dataspace for " + what);
       dset = c.make(H5Dcreate2(group.get(), f.dataset.c_str(), fileType(f.type), space.get(), H5P_DEFAULT, H5P_DEFAULT,
@@ -204,14 +206,15 @@ void writeGroup(MPI_Comm comm, const Checker& c, hid_t file, hid_t dxpl, const c
       }
     });
     if (nTotal == 0) continue;
-    stage(comm, [&] {
+    writeStage(comm, c.file, [&] {
       const double dummy[3] = {0, 0, 0};
       const void* data = nLocal > 0 ? columns[i].data : dummy;
       c.ok(H5Dwrite(dset.get(), memType(f.type), memSpace.get(), fileSel.get(), dxpl, data), "write dataset " + what);
-      c.ok(dset.close(), "close dataset " + what);
     });
+    // Closed on every rank alike after the agreement (H5Dclose is collective).
+    writeStage(comm, c.file, [&] { c.ok(dset.close(), "close dataset " + what); });
   }
-  stage(comm, [&] { c.ok(group.close(), std::string("close group ") + groupName); });
+  writeStage(comm, c.file, [&] { c.ok(group.close(), std::string("close group ") + groupName); });
 }
 
 void writeHeader(const Checker& c, hid_t file, const SnapshotHeader& h, const unsigned long long counts[2],
@@ -340,13 +343,13 @@ void checkInput(const std::string& path, const SnapshotHeader& h, const Particle
 FileFrame writeHdf5(MPI_Comm comm, const std::string& file, const SnapshotHeader& header, const Particles& fluid,
                     const Particles* boundary, const unsigned long long counts[2]) {
   const Checker c{file};
-  stage(comm, [&] {
+  writeStage(comm, file, [&] {
     checkInput(file, header, fluid, "fluid");
     if (boundary) checkInput(file, header, *boundary, "boundary");
   });
 
   Handle fapl, dxpl, fileId;
-  stage(comm, [&] {
+  writeStage(comm, file, [&] {
     fapl = c.make(H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access property list");
     c.ok(H5Pset_fapl_mpio(fapl.get(), comm, MPI_INFO_NULL), "set MPI-IO file driver");
     c.ok(H5Pset_coll_metadata_write(fapl.get(), 1), "set collective metadata writes");
@@ -355,11 +358,11 @@ FileFrame writeHdf5(MPI_Comm comm, const std::string& file, const SnapshotHeader
     fileId = c.make(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose, "create file");
   });
   const FileFrame frame = fileFrame(comm, header, fluid, boundary);
-  stage(comm, [&] { writeHeader(c, fileId.get(), header, counts, frame); });
+  writeStage(comm, file, [&] { writeHeader(c, fileId.get(), header, counts, frame); });
   writeGroup(comm, c, fileId.get(), dxpl.get(), kGroupNames[0], header, fluid, frame);
   if (boundary && counts[1] > 0)
     writeGroup(comm, c, fileId.get(), dxpl.get(), kGroupNames[1], header, *boundary, frame);
-  stage(comm, [&] { c.ok(fileId.close(), "close file"); });
+  writeStage(comm, file, [&] { c.ok(fileId.close(), "close file"); });
   return frame;
 }
 
@@ -389,19 +392,28 @@ void writeSnapshot(MPI_Comm comm, const std::string& path, const SnapshotHeader&
   const std::string tmp = path + ".tmp";
   unsigned long long local[2] = {fluid.nOwned, boundary ? boundary->nOwned : 0}, counts[2] = {0, 0};
   MPI_Allreduce(local, counts, 2, MPI_UNSIGNED_LONG_LONG, MPI_SUM, comm);
+  // Space for HDF5's metadata, set aside first: a disk already full fails here, before any file.
+  std::string reserveError = rank == 0 ? reserveSpace(tmp) : std::string();
+  if (!reserveError.empty()) reserveError = "snapshot '" + tmp + "': " + reserveError;
+  agree(comm, reserveError);
   FileFrame frame;
   try {
     frame = writeHdf5(comm, tmp, header, fluid, boundary, counts);  // throws on all ranks alike, handles closed
   } catch (...) {
-    if (rank == 0) std::remove(tmp.c_str());
+    if (rank == 0) {
+      std::remove(tmp.c_str());
+      ::unlink(reservePathFor(tmp).c_str());
+    }
     throw;
   }
   std::string err;
   if (rank == 0) {
     try {
+      ::unlink(reservePathFor(tmp).c_str());
       if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
         std::remove(tmp.c_str());
-        throw std::runtime_error("snapshot '" + path + "': cannot rename '" + tmp + "' to it");
+        throw std::runtime_error("snapshot '" + path + "': cannot rename '" + tmp + "' to it: " + why);
       }
       const std::size_t slash = path.find_last_of('/');
       const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);

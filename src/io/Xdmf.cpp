@@ -42,17 +42,22 @@ void dataItem(std::ostream& os, const std::string& indent, const std::string& h5
      << xmlEscape(h5File) << ':' << xmlEscape(grid.h5Group) << '/' << xmlEscape(f.name) << "</DataItem>\n";
 }
 
-/// Writes `text` to `path` via `path`.tmp renamed into place.
+/// Writes `text` to `path` via `path`.tmp renamed into place; on any failure the temporary file is
+/// removed and the error names it with the C library's reason (a full disk: "No space left on device").
 void writeAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp";
   {
+    errno = 0;
     std::ofstream out(tmp, std::ios::out | std::ios::trunc);
     if (!out) throw std::runtime_error("writeXdmf: cannot create '" + tmp + "': " + std::strerror(errno));
     out << text;
-    out.flush();
+    if (out) out.flush();
+    if (out) out.close();  // the last buffered bytes and the close itself can fail too
     if (!out) {
+      const std::string why = errno ? std::strerror(errno) : "I/O error";
+      out.close();
       std::remove(tmp.c_str());
-      throw std::runtime_error("writeXdmf: cannot write '" + tmp + "'");
+      throw std::runtime_error("writeXdmf: cannot write '" + tmp + "': " + why);
     }
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
