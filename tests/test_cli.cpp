@@ -4,6 +4,7 @@
 // child: the binary starts as a singleton, or under its own `mpirun -np 2`.
 #include <gtest/gtest.h>
 #include <mpi.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
@@ -168,6 +169,22 @@ TEST(Cli, MissingSceneFileExitsTwoNamingIt) {
   EXPECT_TRUE(contains(r.err, "no_such_scene.yaml")) << SHOW(r);
 }
 
+TEST(Cli, NonRegularSceneFilesAreRefusedAtOnce) {
+  TempDir dir;
+  const std::string fifo = (dir.path / "scene.fifo").string();
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  struct Case {
+    std::string path, expect;
+  };
+  for (const Case& c : {Case{"/dev/zero", "is a character device"}, Case{"/dev/urandom", "is a character device"},
+                        Case{fifo, "is a FIFO"}, Case{kSource + "/cases", "is a directory"}}) {
+    const Result r = runSph(quote(c.path) + " --quiet --output " + quote(dir / "run"), "", 30);
+    EXPECT_EQ(r.status, 2) << c.path << ": " << SHOW(r);
+    EXPECT_TRUE(contains(r.err, "sph: error: scene file '" + c.path + "' " + c.expect)) << SHOW(r);
+    EXPECT_LT(r.seconds, 5.0) << c.path << ": refused after " << r.seconds << " s";
+  }
+}
+
 TEST(Cli, UnknownOptionExitsTwo) {
   const Result r = runSph(quote(kSod) + " --frobnicate");
   EXPECT_EQ(r.status, 2) << SHOW(r);
@@ -231,7 +248,10 @@ TEST(Cli, BadSceneOnTwoRanksEndsPromptly) {
   };
   for (const Case c :
        {Case{"unknown_time_key.yaml", "time.dtt"}, Case{"seed_fixed_step_unstable.yaml", "stability limit"},
-        Case{"duplicate_material_name.yaml", "defined twice"}, Case{"missing_lattice_spacing.yaml", "spacing"}}) {
+        Case{"duplicate_material_name.yaml", "defined twice"}, Case{"missing_lattice_spacing.yaml", "spacing"},
+        Case{"yaml_alias_self_reference.yaml", "anchor '&m'"},
+        Case{"smoothing_length_subnormal.yaml", "smoothing_length.value"},
+        Case{"periodic_axis_shorter_than_two_supports.yaml", "domain.periodic"}}) {
     const Result r = runSph(quote(kBad + c.file) + " --quiet --output " + quote(out / "run"), mpirun, 60);
     EXPECT_NE(r.status, 0) << c.file << ": " << SHOW(r);
     EXPECT_NE(r.status, 124) << c.file << ": mpirun -np 2 hung (killed after 60 s)";
@@ -243,11 +263,12 @@ TEST(Cli, BadSceneOnTwoRanksEndsPromptly) {
 }
 
 TEST(Cli, RunFailureOnTwoRanksExitsThree) {
-  // dt = 0.005 s passes the check at t = 0 but exceeds the limit at the forming shock (see the
+  // dt = 0.005 s (the t = 0 check switched off) exceeds the limit at the forming shock (see the
   // scene's comment): every rank stops with the same error.
   TempDir out;
-  const Result r = runSph(quote(kSod) + " --quiet --output " + quote(out / "run") + " --set time.dt=0.005",
-                          "mpirun --oversubscribe -np 2", 60);
+  const Result r = runSph(
+      quote(kSod) + " --quiet --output " + quote(out / "run") + " --set time.dt=0.005 --set time.stability_check=false",
+      "mpirun --oversubscribe -np 2", 60);
   EXPECT_EQ(r.status, 3) << SHOW(r);
   EXPECT_LT(r.seconds, 60.0);
   EXPECT_TRUE(contains(r.err, "stability limit")) << SHOW(r);

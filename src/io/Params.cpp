@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
+#include <limits>
 #include <sstream>
 #include <type_traits>
 
@@ -84,42 +84,19 @@ std::string ParamTree::overrideOf(const State& s, const std::string& path) {
 }
 
 ParamTree ParamTree::fromFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SceneError("cannot open scene file '" + path + "' (missing or unreadable)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return fromString(buffer.str(), path);
+  return fromString(readRegularFile(path, "scene file", kMaxSceneFileBytes), path);
 }
 
 ParamTree ParamTree::fromString(const std::string& text, const std::string& sourceName) {
   auto state = std::make_shared<State>();
   state->source = sourceName;
+  screenYaml(text, sourceName);  // one document, no anchors or aliases, valid UTF-8, ...
   try {
     state->document = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw SceneError("YAML syntax error in " + sourceName + " at line " + std::to_string(e.mark.line + 1) +
                      ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
-  // yaml-cpp keeps the first of two equal keys silently: refuse duplicates with their lines.
-  struct DuplicateCheck {
-    const std::string& source;
-    void check(const YAML::Node& n, const std::string& path) {
-      if (n.IsMap()) {
-        std::set<std::string> seen;
-        for (const auto& kv : n) {
-          const std::string key = kv.first.as<std::string>();
-          const std::string full = path.empty() ? key : path + "." + key;
-          if (!seen.insert(key).second)
-            throw SceneError("duplicate key '" + full + "' in " + source + ":" + lineOf(kv.first) +
-                             " (each key may appear once)");
-          check(kv.second, full);
-        }
-      } else if (n.IsSequence()) {
-        for (std::size_t i = 0; i < n.size(); ++i) check(n[i], path + "." + std::to_string(i));
-      }
-    }
-  };
-  if (state->document.IsMap()) DuplicateCheck{sourceName}.check(state->document, "");
   if (!state->document.IsMap())
     throw SceneError("scene file " + sourceName + " must be a YAML map of keys (got " +
                      (state->document.IsNull() ? std::string("an empty file") : std::string("something else")) + ")");
@@ -132,6 +109,7 @@ void ParamTree::applyOverride(const std::string& assignment) {
   const std::string key = assignment.substr(0, eq);
   const std::string valueText = assignment.substr(eq + 1);
   YAML::Node value;
+  screenYaml(valueText, "--set " + assignment, true, key);
   try {
     value = YAML::Load(valueText);
   } catch (const YAML::Exception& e) {
@@ -351,6 +329,12 @@ std::vector<std::string> ParamNode::keys() const {
 }
 
 namespace {
+/// The message for a subnormal number: below the smallest normal double, it has lost precision,
+/// and its reciprocal (a cell count, a step count) overflows.
+std::string subnormal(const std::string& text) {
+  return "is " + text + ", a subnormal number (below 2.2e-308, the smallest normal double): give 0 or a normal number";
+}
+
 template <class T> const char* typeName() {
   if constexpr (std::is_same_v<T, bool>) return "true or false";
   else if constexpr (std::is_integral_v<T>) return "an integer";
@@ -363,6 +347,11 @@ template <class T> T ParamNode::get(const std::string& key) const {
   const YAML::Node n = lookup(key);
   if (!n.IsDefined() || n.IsNull()) failMissing(key);
   if (!n.IsScalar()) fail(key, std::string("must be ") + typeName<T>() + ", got a map or list");
+  if constexpr (!std::is_same_v<T, std::string>) {
+    if (n.Tag() == "!")  // yaml-cpp tags a quoted scalar "!", a plain one "?"
+      fail(key, std::string("must be ") + typeName<T>() + ", got the quoted string '" + n.as<std::string>() +
+                    "' (write numbers and true/false without quotes)");
+  }
   T value{};
   try {
     if constexpr (std::is_integral_v<T> && !std::is_same_v<T, bool>) {
@@ -377,6 +366,7 @@ template <class T> T ParamNode::get(const std::string& key) const {
   }
   if constexpr (std::is_floating_point_v<T>) {
     if (!std::isfinite(value)) fail(key, "must be a finite number, got '" + n.as<std::string>() + "'");
+    if (value != 0 && std::fabs(value) < std::numeric_limits<double>::min()) fail(key, subnormal(n.as<std::string>()));
   }
   recordUse(key, n);
   return value;
@@ -452,12 +442,17 @@ std::vector<double> ParamNode::vector(const std::string& key, std::size_t expect
     fail(key,
          "must have " + std::to_string(expected) + " entries (one per dimension), got " + std::to_string(n.size()));
   for (std::size_t i = 0; i < n.size(); ++i) {
+    if (n[i].IsScalar() && n[i].Tag() == "!")
+      fail(key, "entry " + std::to_string(i) + " must be a number, got the quoted string '" + n[i].as<std::string>() +
+                    "' (write numbers without quotes)");
     try {
       out.push_back(n[i].as<double>());
     } catch (const YAML::Exception&) {
       fail(key, "entry " + std::to_string(i) + " must be a number, got '" + n[i].as<std::string>() + "'");
     }
     if (!std::isfinite(out.back())) fail(key, "entry " + std::to_string(i) + " must be finite");
+    if (out.back() != 0 && std::fabs(out.back()) < std::numeric_limits<double>::min())
+      fail(key, "entry " + std::to_string(i) + " " + subnormal(n[i].as<std::string>()));
   }
   recordUse(key, n);
   return out;
@@ -472,6 +467,22 @@ std::vector<double> ParamNode::vector(const std::string& key, std::size_t expect
     return fallback;
   }
   return vector(key, expected);
+}
+
+std::vector<bool> ParamNode::flags(const std::string& key, std::size_t expected) const {
+  const YAML::Node n = lookup(key);
+  if (!n.IsDefined() || n.IsNull()) failMissing(key);
+  if (!n.IsSequence() || n.size() != expected)
+    fail(key, "must be a list of " + std::to_string(expected) + " true/false, one per axis");
+  std::vector<bool> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string text = n[i].IsScalar() ? n[i].as<std::string>() : std::string();
+    if (!n[i].IsScalar() || n[i].Tag() == "!" || (text != "true" && text != "false"))
+      fail(key, "entry " + std::to_string(i) + " must be true or false (without quotes), got '" + text + "'");
+    out.push_back(text == "true");
+  }
+  recordUse(key, n);
+  return out;
 }
 
 std::vector<std::string> ParamNode::stringList(const std::string& key) const {

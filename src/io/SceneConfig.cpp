@@ -1,6 +1,10 @@
 // SceneConfig: parsing and validation of the solver-wide sections of a scene file.
 #include "sph/io/SceneConfig.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
 namespace sph {
 
 std::vector<double> SceneConfig::materialCoefficient(const std::string& key, double fallback) const {
@@ -33,6 +37,76 @@ AnyKernel parseKernelName(const ParamNode& node, const std::string& key) {
   }
 }
 
+std::string number(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+double largestExtent(const SceneConfig& cfg) {
+  double extent = 0.0;
+  for (int a = 0; a < cfg.dimension; ++a) extent = std::max(extent, cfg.domainMax[a] - cfg.domainMin[a]);
+  return extent;
+}
+
+/// max > min along every axis, with an extent that is finite and resolved by the coordinates'
+/// precision (at least 1e-9 of their magnitude, a million ulps).
+void checkDomainExtent(const ParamNode& domain, const SceneConfig& cfg) {
+  for (int a = 0; a < cfg.dimension; ++a) {
+    const std::string axis = " (axis " + std::to_string(a) + ")";
+    const double extent = cfg.domainMax[a] - cfg.domainMin[a];
+    if (!(extent > 0)) domain.fail("max", "must exceed domain.min along every axis" + axis);
+    if (!std::isfinite(extent)) domain.fail("max", "max - min overflows to infinity" + axis);
+    const double magnitude = std::max(std::fabs(cfg.domainMin[a]), std::fabs(cfg.domainMax[a]));
+    if (extent < 1e-9 * magnitude)
+      domain.fail("max", "max - min = " + number(extent) + " is below 1e-9 of the coordinates' magnitude " +
+                             number(magnitude) + axis + ": positions would not be resolved in double precision");
+  }
+}
+
+/// The smoothing length against the domain: at least 1e-9 of its largest extent (the neighbour
+/// grid would need more than 1e9 cells per axis), at most 100 times it (every particle would be
+/// a neighbour of every other with nearly the same weight, and h^-d underflows).
+void checkSmoothingLength(const ParamNode& h, const std::string& key, const SceneConfig& cfg) {
+  const double value = cfg.smoothing.value, extent = largestExtent(cfg);
+  if (value < 1e-9 * extent)
+    h.fail(key, "= " + number(value) + " is below 1e-9 of the domain's largest extent " + number(extent) +
+                    ": the neighbour search would need more than 1e9 cells per axis");
+  if (value > 100.0 * extent)
+    h.fail(key, "= " + number(value) + " exceeds 100 times the domain's largest extent " + number(extent));
+}
+
+/// A fixed step that cannot reach time.end within time.max_steps is refused unless max_steps was
+/// set on purpose (to stop early); an adaptive step bound below dt_min, or dt_min at or above the
+/// end time, would stop the run at its first step as collapsed.
+void checkStepCount(const ParamNode& time, const TimeConfig& t) {
+  if (t.mode == TimeConfig::Mode::Fixed) {
+    const double steps = t.end / t.dt;
+    if (steps > static_cast<double>(t.maxSteps) && !time.has("max_steps"))
+      time.fail("dt", "gives time.end / time.dt = " + number(steps) + " steps, more than time.max_steps (" +
+                          number(static_cast<double>(t.maxSteps)) +
+                          " by default): give a longer step, or set time.max_steps to stop early on purpose");
+    return;
+  }
+  if (!(t.dtMin < t.end)) time.fail("dt_min", "must be below time.end (" + number(t.end) + ")");
+  if (t.dt > 0 && t.dt < t.dtMin)
+    time.fail("dt", "(the bound on the adaptive step) is below time.dt_min (" + number(t.dtMin) +
+                        "): every step would count as collapsed");
+}
+
+/// A periodic axis must hold two kernel supports (the minimum-image halo): checked here for a
+/// constant h, or the given initial h, so that the run does not fail at its first step.
+void checkPeriodicAxes(const ParamNode& root, const SceneConfig& cfg) {
+  if (!(cfg.smoothing.value > 0)) return;  // variable h from the particles: checked at the first step
+  const double reach = cfg.kernel.support() * cfg.smoothing.value + cfg.neighbours.skin;
+  for (int a = 0; a < cfg.dimension; ++a)
+    if (cfg.periodic[a] && cfg.domainMax[a] - cfg.domainMin[a] < 2.0 * reach)
+      root.child("domain").fail("periodic",
+                                "axis " + std::to_string(a) + " is " + number(cfg.domainMax[a] - cfg.domainMin[a]) +
+                                    " long, shorter than two kernel supports plus skin (2 x " + number(reach) +
+                                    " with h = " + number(cfg.smoothing.value) + "): make the box longer or h smaller");
+}
+
 }  // namespace
 
 SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
@@ -46,23 +120,15 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
   const ParamNode domain = root.child("domain");
   cfg.domainMin = toVec3(domain.vector("min", d));
   cfg.domainMax = toVec3(domain.vector("max", d));
-  for (int a = 0; a < cfg.dimension; ++a)
-    if (!(cfg.domainMax[a] > cfg.domainMin[a]))
-      domain.fail("max", "must exceed domain.min along every axis (axis " + std::to_string(a) + ")");
+  checkDomainExtent(domain, cfg);
   if (domain.has("reflective")) {
-    const auto flags = domain.stringList("reflective");
-    if (flags.size() != d) domain.fail("reflective", "must give one true/false per axis");
-    for (std::size_t a = 0; a < d; ++a) {
-      if (flags[a] != "true" && flags[a] != "false") domain.fail("reflective", "entries must be true or false");
-      cfg.reflective[a] = flags[a] == "true";
-    }
+    const auto flags = domain.flags("reflective", d);
+    for (std::size_t a = 0; a < d; ++a) cfg.reflective[a] = flags[a];
   }
   if (domain.has("periodic")) {
-    const auto flags = domain.stringList("periodic");
-    if (flags.size() != d) domain.fail("periodic", "must give one true/false per axis");
+    const auto flags = domain.flags("periodic", d);
     for (std::size_t a = 0; a < d; ++a) {
-      if (flags[a] != "true" && flags[a] != "false") domain.fail("periodic", "entries must be true or false");
-      cfg.periodic[a] = flags[a] == "true";
+      cfg.periodic[a] = flags[a];
       if (cfg.periodic[a] && cfg.reflective[a]) domain.fail("periodic", "an axis cannot be periodic and reflective");
     }
   }
@@ -112,6 +178,8 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
     cfg.smoothing.eta = h.positive("eta", 1.2);
     cfg.smoothing.value = h.nonNegative("initial", 0.0);
   }
+  if (cfg.smoothing.value > 0)
+    checkSmoothingLength(h, cfg.smoothing.mode == SmoothingLengthConfig::Mode::Constant ? "value" : "initial", cfg);
 
   const ParamNode time = root.child("time");
   const std::string tmode = time.choice("mode", "adaptive", {"fixed", "adaptive"});
@@ -123,6 +191,7 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
   cfg.time.dtMin = time.nonNegative("dt_min", 1e-12 * cfg.time.end);
   cfg.time.maxSteps = time.get<long>("max_steps", 100000000L);
   if (cfg.time.maxSteps <= 0) time.fail("max_steps", "must be positive");
+  checkStepCount(time, cfg.time);
   // Progress lines: every progress_seconds of wall clock (0: every step), and also every
   // progress_every steps when that is set (0, the default: by wall clock only).
   cfg.time.progressSeconds = time.nonNegative("progress_seconds", 10.0);
@@ -155,7 +224,13 @@ SceneConfig parseSceneConfig(ParamNode root, const std::string& file) {
     cfg.output.directory = "output/" + cfg.name;
   }
 
-  if (root.has("neighbours")) cfg.neighbours.skin = root.child("neighbours").nonNegative("skin", 0.0);
+  if (root.has("neighbours")) {
+    const ParamNode neighbours = root.child("neighbours");
+    cfg.neighbours.skin = neighbours.nonNegative("skin", 0.0);
+    if (cfg.neighbours.skin > largestExtent(cfg))
+      neighbours.fail("skin", "is longer than the domain (largest extent " + number(largestExtent(cfg)) + ")");
+  }
+  checkPeriodicAxes(root, cfg);
 
   if (root.has("decomposition")) {
     const ParamNode dec = root.child("decomposition");

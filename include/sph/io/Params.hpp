@@ -5,6 +5,7 @@
 #pragma once
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <set>
@@ -23,6 +24,22 @@ class SceneError : public CollectiveError {
 };
 
 class ParamNode;
+
+/// The largest scene file read [bytes]: beyond it a file is refused before it is read.
+constexpr std::uintmax_t kMaxSceneFileBytes = 16u << 20;
+
+/// Throw SceneError unless `path` is a regular file (not a directory, device, FIFO or socket) of at
+/// most `maxBytes`; `what` names the file in messages ("scene file"). Looks at the path only (stat),
+/// so a FIFO or /dev/zero is refused without reading or blocking.
+void requireRegularFile(const std::string& path, const std::string& what, std::uintmax_t maxBytes);
+/// The contents of `path` after requireRegularFile, opened without blocking and read to the limit.
+std::string readRegularFile(const std::string& path, const std::string& what, std::uintmax_t maxBytes);
+/// Refuse, before yaml-cpp builds a node tree from it, YAML text that is more than one document,
+/// has anchors or aliases, explicit tags, keys that are maps or lists or empty or repeated in a map, or scalars that
+/// are not valid UTF-8 or hold control characters; and syntax errors. The message names `source`, the line and the key
+/// path (below `keyPrefix`); for `commandLine` text, `source` is the argument.
+void screenYaml(const std::string& text, const std::string& source, bool commandLine = false,
+                const std::string& keyPrefix = "");
 
 /// The entry of `valid` nearest to `word` by edit distance (insertions, deletions, substitutions
 /// and swaps of neighbours, case-insensitive), or "" when none is close enough to be a likely typo
@@ -102,6 +119,8 @@ class ParamNode {
   std::vector<double> vector(const std::string& key, std::size_t expected) const;
   std::vector<double> vector(const std::string& key, std::size_t expected, const std::vector<double>& fallback) const;
   std::vector<std::string> stringList(const std::string& key) const;
+  /// A list of `expected` true/false (plain, unquoted), one per axis.
+  std::vector<bool> flags(const std::string& key, std::size_t expected) const;
 
   /// Raise a SceneError about `key` of this node with the file and line.
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
