@@ -25,6 +25,8 @@
 
 namespace sph {
 
+class StokesFlow;  // time.integrator: stokes (sph/time/StokesIntegrator.hpp)
+
 /// A fixed time step above the stability limit met during the run (raised on every rank).
 class StabilityLimitError : public CollectiveError {
  public:
@@ -105,6 +107,9 @@ class Simulation {
   NeighbourList neighbours_;
   std::vector<std::unique_ptr<PhysicsTerm>> terms_;
   KickDriftKick integrator_;
+  StokesFlow* stokes_ = nullptr;  ///< time.integrator: stokes: the Stokes solve (a term in terms_), else null
+  /// One Stokes-regime step: advect with the Stokes velocity, solve where the particles land (StokesAdvection.cpp).
+  void advanceStokes();
   double gradientLength_ = 1.0;
   ParticleCensus census_;
   double time_ = 0.0, dt_ = 0.0;

@@ -9,6 +9,7 @@
 
 #include "sph/physics/SmoothingLength.hpp"
 #include "sph/scenes/InitialConditions.hpp"
+#include "sph/time/StokesIntegrator.hpp"
 
 namespace sph {
 
@@ -88,6 +89,10 @@ std::shared_ptr<const StateLayout> Simulation::buildTerms(ParamNode root) {
   }
   if (scene_.smoothing.mode == SmoothingLengthConfig::Mode::Variable)
     terms_.push_back(std::make_unique<VariableSmoothingLength>(scene_.smoothing.eta));
+  if (auto stokes = makeStokesFlow(root, scene_)) {  // time.integrator: stokes: the solve runs after the forces
+    stokes_ = stokes.get();
+    terms_.push_back(std::move(stokes));
+  }
   // Stages run in order Density, EquationOfState, Force, Update; keep the scene's order within a stage.
   std::stable_sort(terms_.begin(), terms_.end(), [](const auto& a, const auto& b) { return a->stage() < b->stage(); });
   StateDeclaration state;
@@ -310,7 +315,8 @@ void Simulation::implicitHalfStep(double halfStep) {
 TimeStepVote Simulation::collectLimit() {
   const PhysicsContext ctx = physicsContext();
   TimeStepVote local;
-  for (const auto& term : terms_) term->voteTimeStep(ctx, local);
+  for (const auto& term : terms_)  // in a Stokes run only the flow speed limits the step
+    if (!stokes_ || term.get() == static_cast<const PhysicsTerm*>(stokes_)) term->voteTimeStep(ctx, local);
   struct {
     double dt;
     int rank;
@@ -353,19 +359,22 @@ void Simulation::step() {
         << limit_.limit << ")";
     throw CollectiveError(msg.str());
   }
-  integrator_.beginStep(fluid_, dt_);
-  // Particles change rank only when the neighbour lists are rebuilt (every step without a skin).
-  const bool rebuild = !(scene_.neighbours.skin > 0.0) || neighboursStale();
-  if (rebuild) {
-    if (rebalanceDue_) {  // with a skin, a rebalancing waits for the next rebuild (the same on any rank count)
-      rebalanceDue_ = false;
-      rebalanceIfNeeded(true);
+  if (stokes_) advanceStokes();  // time.integrator: stokes (src/time/StokesAdvection.cpp)
+  else {
+    integrator_.beginStep(fluid_, dt_);
+    // Particles change rank only when the neighbour lists are rebuilt (every step without a skin).
+    const bool rebuild = !(scene_.neighbours.skin > 0.0) || neighboursStale();
+    if (rebuild) {
+      if (rebalanceDue_) {  // with a skin, a rebalancing waits for the next rebuild (the same on any rank count)
+        rebalanceDue_ = false;
+        rebalanceIfNeeded(true);
+      }
+      exchange_.migrate(fluid_, *decomposition_);
+      exchange_.checkCensus(fluid_, census_, "migration", step_ + 1);
     }
-    exchange_.migrate(fluid_, *decomposition_);
-    exchange_.checkCensus(fluid_, census_, "migration", step_ + 1);
+    computeDerivatives(rebuild);
+    integrator_.endStep(fluid_, dt_);
   }
-  computeDerivatives(rebuild);
-  integrator_.endStep(fluid_, dt_);
   time_ += dt_;
   if (std::fabs(time_ - scene_.time.end) <= 1e-12 * scene_.time.end) time_ = scene_.time.end;
   ++step_;

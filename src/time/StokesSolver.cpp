@@ -1,0 +1,386 @@
+// StokesSolver: the SPH Stokes operators (viscous block, pressure gradient, divergence) and the
+// Schur-complement conjugate-gradient solve of the coupled system (equations in StokesSolver.hpp).
+#include "sph/time/StokesSolver.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "sph/neighbours/PairView.hpp"
+
+namespace sph {
+namespace {
+
+/// The SPH operators over one set of neighbour lists, with the pair weights of this solve.
+struct StokesOperators {
+  const Particles& p;
+  const NeighbourList& nl;
+  StokesWorkspace& work;
+  std::size_t owned;
+
+  bool isFluid(std::size_t j) const { return !p.isBoundary[j]; }
+  bool hasPressure(std::size_t j) const { return work.hasPressure[j] > 0.5; }
+
+  /// out_i = (K v)_i for the owned fluid particles, v over fluid particles only (wall entries ignored).
+  void viscous(const std::vector<double>& v, std::vector<double>& out) const {
+    for (std::size_t i = 0; i < owned; ++i) {
+      double o[3] = {0.0, 0.0, 0.0};
+      if (isFluid(i)) {
+        for (int a = 0; a < 3; ++a) o[a] = work.kDiagonal[i] * v[3 * i + static_cast<std::size_t>(a)];
+        for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+          const std::uint32_t j = nl.index[k];
+          if (!isFluid(j)) continue;
+          for (int a = 0; a < 3; ++a) o[a] -= work.weight[k] * v[3 * j + static_cast<std::size_t>(a)];
+        }
+      }
+      for (int a = 0; a < 3; ++a) out[3 * i + static_cast<std::size_t>(a)] = o[a];
+    }
+  }
+
+  /// out_i = (B^T q)_i = sum_j V_i V_j (q_i + q_j) grad_i W_ij for the owned fluid particles.
+  void gradient(const std::vector<double>& q, std::vector<double>& out) const {
+    for (std::size_t i = 0; i < owned; ++i) {
+      Vec3 g{};
+      if (isFluid(i))
+        forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+          if (!hasPressure(pair.j)) return;
+          g += (work.volume[i] * work.volume[pair.j] * (q[i] + q[pair.j]) * pair.G) * pair.xij;
+        });
+      for (int a = 0; a < 3; ++a) out[3 * i + static_cast<std::size_t>(a)] = g[a];
+    }
+  }
+
+  /// out_i += (C q)_i = sum_j c_ij (q_i - q_j) over the pressure pairs, for the owned particles with a pressure.
+  void addStabilisation(const std::vector<double>& q, std::vector<double>& out) const {
+    if (work.stabilisationWeight.empty()) return;
+    for (std::size_t i = 0; i < owned; ++i) {
+      if (!hasPressure(i)) continue;
+      double c = 0.0;
+      for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
+        c += work.stabilisationWeight[k] * (q[i] - q[nl.index[k]]);
+      out[i] += c;
+    }
+  }
+
+  /// out_i = (B v)_i = V_i sum_j V_j (v_i - v_j) . grad_i W_ij for the owned particles with a pressure;
+  /// v over every particle (3 values each); `fluidOnly`: wall entries count as 0 (the unknowns' part),
+  /// otherwise only the wall entries count (the Dirichlet part).
+  void divergence(const std::vector<double>& v, bool fluidOnly, std::vector<double>& out) const {
+    auto value = [&](std::size_t j) {
+      if (isFluid(j) != fluidOnly) return Vec3{};
+      return Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+    };
+    for (std::size_t i = 0; i < owned; ++i) {
+      double d = 0.0;
+      if (hasPressure(i)) {
+        const Vec3 vi = value(i);
+        forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+          d += work.volume[pair.j] * pair.G * dot(vi - value(pair.j), pair.xij);
+        });
+        d *= work.volume[i];
+      }
+      out[i] = d;
+    }
+  }
+};
+
+double sumOver(PhysicsContext& ctx, double local) { return ctx.sumOverRanks ? ctx.sumOverRanks(local) : local; }
+
+/// Jacobi-preconditioned CG for K x = b over the owned fluid particles (x: 3 values per particle, its
+/// owned entries the first guess; b: 3 per owned). Stops at ||r||_D^-1 <= tolerance ||b||_D^-1.
+long solveViscous(PhysicsContext& ctx, const StokesOperators& op, const std::vector<double>& b, std::vector<double>& x,
+                  double tolerance, int maxIterations) {
+  StokesWorkspace& w = op.work;
+  const std::size_t owned = op.owned;
+  std::vector<double>&r = w.innerResidual, &z = w.innerZ, &d = w.innerDirection, &q = w.innerProduct;
+  ctx.refreshHalo(x, 3);
+  op.viscous(x, q);
+  double bNorm = 0.0, rz = 0.0;
+  for (std::size_t i = 0; i < owned; ++i)
+    for (int a = 0; a < 3; ++a) {
+      const std::size_t c = 3 * i + static_cast<std::size_t>(a);
+      if (!op.isFluid(i)) {
+        r[c] = z[c] = d[c] = 0.0;
+        continue;
+      }
+      r[c] = b[c] - q[c];
+      z[c] = r[c] / w.kDiagonal[i];
+      d[c] = z[c];
+      rz += r[c] * z[c];
+      bNorm += b[c] * b[c] / w.kDiagonal[i];
+    }
+  bNorm = sumOver(ctx, bNorm);
+  rz = sumOver(ctx, rz);
+  if (!std::isfinite(bNorm) || !std::isfinite(rz))
+    throw CollectiveError("the Stokes solve met a non-finite force or velocity (viscous block)");
+  const double target = tolerance * tolerance * bNorm;
+  int iteration = 0;
+  while (rz > target && iteration < maxIterations) {
+    ctx.refreshHalo(d, 3);
+    op.viscous(d, q);
+    double dq = 0.0;
+    for (std::size_t c = 0; c < 3 * owned; ++c) dq += d[c] * q[c];
+    const double alpha = rz / sumOver(ctx, dq);
+    double rzNew = 0.0;
+    for (std::size_t i = 0; i < owned; ++i) {
+      if (!op.isFluid(i)) continue;
+      for (int a = 0; a < 3; ++a) {
+        const std::size_t c = 3 * i + static_cast<std::size_t>(a);
+        x[c] += alpha * d[c];
+        r[c] -= alpha * q[c];
+        z[c] = r[c] / w.kDiagonal[i];
+        rzNew += r[c] * z[c];
+      }
+    }
+    rzNew = sumOver(ctx, rzNew);
+    const double beta = rzNew / rz;
+    rz = rzNew;
+    for (std::size_t c = 0; c < 3 * owned; ++c) d[c] = z[c] + beta * d[c];
+    ++iteration;
+  }
+  if (rz > target) {
+    std::ostringstream msg;
+    msg << "the Stokes solve's viscous block did not converge: relative residual " << std::sqrt(rz / bNorm) << " after "
+        << iteration << " conjugate-gradient iterations (time.stokes.max_inner_iterations = " << maxIterations << ")";
+    throw CollectiveError(msg.str());
+  }
+  return iteration;
+}
+
+/// Subtract the mean over the owned pressure unknowns (all ranks) from q.
+void removeMean(PhysicsContext& ctx, const StokesOperators& op, std::vector<double>& q, double count) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < op.owned; ++i)
+    if (op.hasPressure(i)) s += q[i];
+  const double mean = sumOver(ctx, s) / count;
+  for (std::size_t i = 0; i < op.owned; ++i)
+    if (op.hasPressure(i)) q[i] -= mean;
+}
+
+}  // namespace
+
+void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWorkspace& work, StokesStats& stats) {
+  const double start = MPI_Wtime();
+  Particles& p = ctx.fluid;
+  const NeighbourList& nl = ctx.neighbours;
+  const auto& materials = ctx.scene.materials;
+  const std::size_t owned = p.nOwned, all = p.size();
+  StokesOperators op{p, nl, work, owned};
+  auto viscosity = [&](std::size_t j) { return materials[static_cast<std::size_t>(p.material[j])].viscosity; };
+
+  // Volumes and the pressure unknowns (fluid, or a wall particle with a fluid neighbour), halo included.
+  work.volume.assign(all, 0.0);
+  work.hasPressure.assign(all, 0.0);
+  for (std::size_t j = 0; j < all; ++j) work.volume[j] = p.mass[j] / p.rho[j];
+  double pressureCount = 0.0;
+  for (std::size_t i = 0; i < owned; ++i) {
+    bool carries = op.isFluid(i);
+    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1] && !carries; ++k) carries = op.isFluid(nl.index[k]);
+    work.hasPressure[i] = carries ? 1.0 : 0.0;
+    pressureCount += work.hasPressure[i];
+  }
+  ctx.refreshHalo(work.hasPressure, 1);
+  pressureCount = sumOver(ctx, pressureCount);
+
+  // Morris pair weights (eq. 8), the Jacobi diagonal, and F = m a + sum_{wall j} w_ij v_j.
+  work.weight.assign(nl.index.size(), 0.0);
+  work.kDiagonal.assign(owned, 1.0);
+  work.force.assign(3 * owned, 0.0);
+  for (std::size_t i = 0; i < owned; ++i) {
+    if (!op.isFluid(i)) continue;
+    const double mui = viscosity(i);
+    double diagonal = 0.0;
+    Vec3 f = p.mass[i] * p.accel[i];
+    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+      const double w =
+          morrisWeight(-work.volume[i] * work.volume[pair.j] * (mui + viscosity(pair.j)), pair.G, pair.r2, pair.hij);
+      work.weight[pair.k] = w;
+      diagonal += w;
+      if (!op.isFluid(pair.j)) f += w * p.vel[pair.j];
+    });
+    work.kDiagonal[i] = diagonal > 0.0 ? diagonal : 1.0;
+    for (int a = 0; a < 3; ++a) work.force[3 * i + static_cast<std::size_t>(a)] = f[a];
+  }
+
+  // Pressure stabilisation (Brezzi & Pitkaranta 1984): c_ij = beta h_ij^2 V_i V_j (1/mu_i + 1/mu_j) / 2 times
+  // the Morris factor -(x_ij . grad_i W_ij) / (r_ij^2 + 0.01 h_ij^2), over pairs that both carry a pressure.
+  work.stabilisationWeight.clear();
+  if (settings.stabilisation > 0.0) {
+    work.stabilisationWeight.assign(nl.index.size(), 0.0);
+    for (std::size_t i = 0; i < owned; ++i) {
+      if (!op.hasPressure(i)) continue;
+      forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+        if (!op.hasPressure(pair.j)) return;
+        const double prefactor = -settings.stabilisation * pair.hij * pair.hij * work.volume[i] * work.volume[pair.j] *
+                                 0.5 * (1.0 / viscosity(i) + 1.0 / viscosity(pair.j));
+        work.stabilisationWeight[pair.k] = morrisWeight(prefactor, pair.G, pair.r2, pair.hij);
+      });
+    }
+  }
+
+  for (auto* v : {&work.velocity, &work.correction, &work.innerDirection}) v->assign(3 * all, 0.0);
+  for (auto* v : {&work.gradient, &work.innerResidual, &work.innerZ, &work.innerProduct}) v->assign(3 * owned, 0.0);
+  for (auto* v : {&work.pressure, &work.direction}) v->assign(all, 0.0);
+  for (auto* v : {&work.residual, &work.z, &work.product}) v->assign(owned, 0.0);
+
+  // g = -B v_wall (the Dirichlet part of the constraint), from every particle's velocity.
+  std::vector<double>& v = work.velocity;
+  for (std::size_t j = 0; j < all; ++j)
+    for (int a = 0; a < 3; ++a) v[3 * j + static_cast<std::size_t>(a)] = p.vel[j][a];
+  std::vector<double>& g = work.z;  // z is free until the outer iteration starts
+  op.divergence(v, false, g);
+  for (std::size_t i = 0; i < owned; ++i) g[i] = -g[i];
+  // First guess of v: the particles' velocities (the last step's solution); then v0 = K^-1 F.
+  for (std::size_t i = 0; i < owned; ++i)
+    if (!op.isFluid(i))
+      for (int a = 0; a < 3; ++a) v[3 * i + static_cast<std::size_t>(a)] = 0.0;
+  const double innerTolerance = settings.innerTolerance * settings.tolerance;
+  long inner = solveViscous(ctx, op, work.force, v, innerTolerance, settings.maxInnerIterations);
+
+  // The preconditioner: the diagonal of B D^-1 B^T, D the diagonal of K (each velocity component
+  // sees the same scalar weights), s_k = sum_i |b_ki|^2 / D_i over the fluid i of row k's stencil.
+  work.schurDiagonal.assign(owned, 1.0);
+  {
+    std::vector<double>& dK = work.innerDirection;  // 3 per particle: D_i in the first entry
+    std::fill(dK.begin(), dK.end(), 0.0);
+    for (std::size_t i = 0; i < owned; ++i) dK[3 * i] = op.isFluid(i) ? work.kDiagonal[i] : 0.0;
+    ctx.refreshHalo(dK, 3);
+    for (std::size_t k = 0; k < owned; ++k) {
+      if (!op.hasPressure(k)) continue;
+      Vec3 self{};
+      double s = 0.0;
+      forEachNeighbour(p, nl, k, [&](const PairView& pair) {
+        const Vec3 b = (work.volume[k] * work.volume[pair.j] * pair.G) * pair.xij;
+        self += b;
+        if (op.isFluid(pair.j)) s += norm2(b) / dK[3 * pair.j];
+      });
+      if (op.isFluid(k)) s += norm2(self) / work.kDiagonal[k];
+      work.schurDiagonal[k] = s > 0.0 ? s : 1.0;
+    }
+  }
+  // Outer CG on S p = B K^-1 F - g from p = 0: r = B v0 - g, z = P M^-1 r, M^-1 = mu_i / V_i.
+  std::vector<double>&r = work.residual, &z = work.z, &d = work.direction, &Sd = work.product;
+  ctx.refreshHalo(v, 3);
+  op.divergence(v, true, r);
+  for (std::size_t i = 0; i < owned; ++i) r[i] -= g[i];
+  removeMean(ctx, op, r, pressureCount);
+  // Warm start from the pressure the particles carry (the last solve's): v0 -= K^-1 B^T p0, r -= (S + C) p0.
+  double rzReference = 0.0;
+  bool warm = false;
+  for (std::size_t i = 0; i < owned; ++i) {
+    work.pressure[i] = op.hasPressure(i) ? p.pressure[i] : 0.0;
+    warm = warm || work.pressure[i] != 0.0;
+  }
+  warm = sumOver(ctx, warm ? 1.0 : 0.0) > 0.0;
+  if (warm) {
+    removeMean(ctx, op, work.pressure, pressureCount);
+    for (std::size_t i = 0; i < owned; ++i) z[i] = op.hasPressure(i) ? r[i] / work.schurDiagonal[i] : 0.0;
+    for (std::size_t i = 0; i < owned; ++i) rzReference += r[i] * z[i];
+    rzReference = sumOver(ctx, rzReference);
+    ctx.refreshHalo(work.pressure, 1);
+    op.gradient(work.pressure, work.gradient);
+    std::fill(work.correction.begin(), work.correction.end(), 0.0);
+    inner += solveViscous(ctx, op, work.gradient, work.correction, innerTolerance, settings.maxInnerIterations);
+    ctx.refreshHalo(work.correction, 3);
+    op.divergence(work.correction, true, Sd);
+    op.addStabilisation(work.pressure, Sd);
+    for (std::size_t i = 0; i < owned; ++i) r[i] -= Sd[i];
+    for (std::size_t c = 0; c < 3 * owned; ++c) v[c] -= work.correction[c];
+    removeMean(ctx, op, r, pressureCount);
+  }
+  auto precondition = [&]() {
+    for (std::size_t i = 0; i < owned; ++i) z[i] = op.hasPressure(i) ? r[i] / work.schurDiagonal[i] : 0.0;
+    removeMean(ctx, op, z, pressureCount);
+    double rz = 0.0;
+    for (std::size_t i = 0; i < owned; ++i) rz += r[i] * z[i];
+    return sumOver(ctx, rz);
+  };
+  double rz = precondition();
+  const double rz0 = warm ? rzReference : rz;  // the tolerance is relative to the residual of p = 0
+  for (std::size_t i = 0; i < owned; ++i) d[i] = z[i];
+  if (!std::isfinite(rz)) throw CollectiveError("the Stokes solve met a non-finite divergence residual");
+  const double target = settings.tolerance * settings.tolerance * rz0;
+  int iteration = 0;
+  while (rz > target && rz > 0.0 && iteration < settings.maxIterations) {
+    ctx.refreshHalo(d, 1);
+    op.gradient(d, work.gradient);
+    std::fill(work.correction.begin(), work.correction.end(), 0.0);
+    inner += solveViscous(ctx, op, work.gradient, work.correction, innerTolerance, settings.maxInnerIterations);
+    ctx.refreshHalo(work.correction, 3);
+    op.divergence(work.correction, true, Sd);
+    op.addStabilisation(d, Sd);
+    double dSd = 0.0;
+    for (std::size_t i = 0; i < owned; ++i) dSd += d[i] * Sd[i];
+    const double alpha = rz / sumOver(ctx, dSd);
+    for (std::size_t i = 0; i < owned; ++i) {
+      work.pressure[i] += alpha * d[i];
+      r[i] -= alpha * Sd[i];
+    }
+    for (std::size_t c = 0; c < 3 * owned; ++c) v[c] -= alpha * work.correction[c];
+    removeMean(ctx, op, r, pressureCount);
+    const double rzNew = precondition();
+    if (std::getenv("SPH_STOKES_TRACE") && iteration % 20 == 0)
+      std::fprintf(stderr, "outer %d: relative residual %.3e (inner so far %ld)\n", iteration, std::sqrt(rzNew / rz0),
+                   inner);
+    const double beta = rzNew / rz;
+    rz = rzNew;
+    for (std::size_t i = 0; i < owned; ++i) d[i] = z[i] + beta * d[i];
+    ++iteration;
+  }
+  const double relative = rz0 > 0.0 ? std::sqrt(rz / rz0) : 0.0;
+  if (rz > target) {
+    std::ostringstream msg;
+    msg << "the Stokes solve did not converge: relative residual " << relative << " after " << iteration
+        << " Schur-complement iterations (time.stokes.tolerance = " << settings.tolerance
+        << ", time.stokes.max_iterations = " << settings.maxIterations << ")";
+    throw CollectiveError(msg.str());
+  }
+  // v = K^-1 (F - B^T p) for the final p (the updates above carry the inner solves' errors).
+  ctx.refreshHalo(work.pressure, 1);
+  op.gradient(work.pressure, work.gradient);
+  for (std::size_t c = 0; c < 3 * owned; ++c) work.gradient[c] = work.force[c] - work.gradient[c];
+  inner += solveViscous(ctx, op, work.gradient, v, innerTolerance, settings.maxInnerIterations);
+
+  // Write back, and the dimensionless divergence sqrt(sum (h div v)^2 / sum |v|^2) as a check.
+  double speed2 = 0.0;
+  for (std::size_t i = 0; i < owned; ++i) {
+    p.pressure[i] = work.pressure[i];
+    if (!op.isFluid(i)) continue;
+    p.vel[i] = Vec3{v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    speed2 += norm2(p.vel[i]);
+  }
+  for (std::size_t j = 0; j < all; ++j)  // the full field (walls: their velocity) for the check
+    if (!op.isFluid(j))
+      for (int a = 0; a < 3; ++a) v[3 * j + static_cast<std::size_t>(a)] = p.vel[j][a];
+  ctx.refreshHalo(v, 3);
+  double div2 = 0.0;
+  for (std::size_t i = 0; i < owned; ++i) {
+    if (!op.isFluid(i)) continue;
+    const Vec3 vi{v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+    double div = 0.0;
+    forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+      const Vec3 vj{v[3 * pair.j], v[3 * pair.j + 1], v[3 * pair.j + 2]};
+      div += work.volume[pair.j] * pair.G * dot(vj - vi, pair.xij);
+    });
+    div2 += div * div * p.h[i] * p.h[i];
+  }
+  speed2 = sumOver(ctx, speed2);
+  div2 = sumOver(ctx, div2);
+  stats.lastDivergence = speed2 > 0.0 ? std::sqrt(div2 / speed2) : 0.0;
+
+  stats.lastSeconds = MPI_Wtime() - start;
+  stats.seconds += stats.lastSeconds;
+  ++stats.solves;
+  stats.outerIterations += iteration;
+  stats.innerIterations += inner;
+  stats.lastOuterIterations = iteration;
+  stats.lastInnerIterations = inner;
+  stats.maxOuterIterations = std::max(stats.maxOuterIterations, iteration);
+  stats.worstResidual = std::max(stats.worstResidual, relative);
+}
+
+}  // namespace sph
