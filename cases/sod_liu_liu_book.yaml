@@ -24,7 +24,10 @@ physics:
   pressure_gradient: {}
   artificial_viscosity: {alpha: 1.0, beta: 1.0, eta2_factor: 0.01}
   energy_equation: {}
-time: {mode: fixed, dt: 0.005, end: 0.2, progress_every: 10}
+# The book's 0.005 s is above the predicted stable step of the cubic spline (0.47 x 0.007923 s,
+# measured with beta = 2; README, 'Time step'), and completes with this scene's beta = 1: the t = 0
+# check is off (stability_check: false); the run still stops if the step exceeds the limit later.
+time: {mode: fixed, dt: 0.005, end: 0.2, progress_every: 10, stability_check: false}
 output: {directory: output/sod_liu_liu_book, every_time: 0.05}
 decomposition: {type: slab, axis: 0}
 analysis:

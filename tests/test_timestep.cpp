@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "particle_message.hpp"
 #include "sph/Simulation.hpp"
+#include "sph/time/StabilityLimit.hpp"
 
 using namespace sph;
 
@@ -67,15 +69,46 @@ TEST(TimeStep, LimitValueInMessageIsTheComputedLimit) {
   // left state: c = sqrt(1.4), h = 0.015, l = 1 (cubic spline), alpha = 1.
   const double expected = 0.015 / (std::sqrt(1.4) * (1.0 + 0.6));
   EXPECT_NEAR(limit, expected, 1e-12 * expected);
-  ParamTree above = sodScene({"time.dt=" + std::to_string(1.01 * limit)});
+  // A fixed step is checked against the predicted stable step: the measured stable Courant number
+  // of the kernel (src/time/StabilityLimit.cpp) times this CFL limit.
+  const double stable = stableCourantNumber(sim.scene().kernel) * limit;
+  ParamTree above = sodScene({"time.dt=" + std::to_string(1.01 * stable)});
   EXPECT_THROW(Simulation(MPI_COMM_WORLD, above, kQuiet), SceneError);
-  ParamTree below = sodScene({"time.dt=" + std::to_string(0.99 * limit)});
+  ParamTree below = sodScene({"time.dt=" + std::to_string(0.99 * stable)});
   EXPECT_NO_THROW(Simulation(MPI_COMM_WORLD, below, kQuiet));
 }
 
-TEST(TimeStep, SeedCorrectedStepIsAcceptedAtTheStart) {
-  ParamTree t = sodScene({"time.dt=0.005"});
-  EXPECT_NO_THROW(Simulation(MPI_COMM_WORLD, t, kQuiet));
+TEST(TimeStep, SeedCorrectedStepIsAcceptedForTheGaussianOnly) {
+  // 0.005 s completes the seed Sod with the Gaussian (sod_gaussian.yaml); with the cubic spline and
+  // beta = 2 it is stopped at the forming shock (README, 'Time step'), so it is refused at t = 0.
+  ParamTree gaussian = sodScene({"time.dt=0.005", "kernel=gaussian"});
+  EXPECT_NO_THROW(Simulation(MPI_COMM_WORLD, gaussian, kQuiet));
+  ParamTree cubic = sodScene({"time.dt=0.005"});
+  EXPECT_THROW(Simulation(MPI_COMM_WORLD, cubic, kQuiet), SceneError);
+}
+
+TEST(TimeStep, FixedStepEqualToThePredictionCompletesTheSeedSod) {
+  // The prediction is never optimistic: a fixed step equal to it runs the seed Sod (cubic spline,
+  // beta = 2) to t = 0.2 s; and it is less than 2x below what works: twice it is stopped (the
+  // t = 0 check switched off, so the run itself decides).
+  ParamTree probe = sodScene({"time.dt=0.0001"});
+  const double predicted = stableCourantNumber(Simulation(MPI_COMM_WORLD, probe, kQuiet).scene().kernel) *
+                           Simulation(MPI_COMM_WORLD, probe, kQuiet).stabilityLimit().dt;
+  char exact[32];
+  // std::to_string keeps 6 decimals only; 1e-12 below: the solver multiplies C into the gradient
+  // length before the division, which rounds differently in the last bit
+  std::snprintf(exact, sizeof exact, "%.17g", predicted * (1.0 - 1e-12));
+  ParamTree atPrediction = sodScene({std::string("time.dt=") + exact, "output.every_time=0"});
+  Simulation sim(MPI_COMM_WORLD, atPrediction, kQuiet);
+  for (int k = 0; k < 1000 && sim.time() < 0.2; ++k) sim.step();
+  EXPECT_DOUBLE_EQ(sim.time(), 0.2);
+  ParamTree twice = sodScene({"time.dt=" + std::to_string(2.0 * predicted), "time.stability_check=false"});
+  Simulation fast(MPI_COMM_WORLD, twice, kQuiet);
+  EXPECT_THROW(
+      {
+        for (int k = 0; k < 1000 && fast.time() < 0.2; ++k) fast.step();
+      },
+      CollectiveError);
 }
 
 TEST(TimeStep, SpikyKernelLowersTheLimitByItsGradientLength) {
@@ -107,7 +140,7 @@ TEST(TimeStep, RunEndsExactlyAtTheEndTime) {
 TEST(TimeStep, FixedStepPushedAboveTheLimitStopsBeforeBlowingUp) {
   // beta = 2 with dt = 0.005 s: the forming shock brings the limit below the step (README,
   // 'Time step'); the run must stop with StabilityLimitError while every field is still finite.
-  ParamTree t = sodScene({"time.dt=0.005"});
+  ParamTree t = sodScene({"time.dt=0.005", "time.stability_check=false"});  // past the t = 0 check
   Simulation sim(MPI_COMM_WORLD, t, kQuiet);
   bool stopped = false;
   try {

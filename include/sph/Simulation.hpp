@@ -111,6 +111,7 @@ class Simulation {
   /// One Stokes-regime step: advect with the Stokes velocity, solve where the particles land (StokesAdvection.cpp).
   void advanceStokes();
   double gradientLength_ = 1.0;
+  bool stabilityCheck_ = true;  ///< time.stability_check: the t = 0 check of a fixed step
   ParticleCensus census_;
   double time_ = 0.0, dt_ = 0.0;
   long step_ = 0;
@@ -177,7 +178,8 @@ class Simulation {
   PhysicsContext physicsContext();
   /// Half a step of every term integrated implicitly (after each half kick; collective).
   void implicitHalfStep(double halfStep);
-  TimeStepVote collectLimit();
+  /// Every term's vote, reduced over the ranks; cflScale multiplies the kernel gradient length the CFL votes use.
+  TimeStepVote collectLimit(double cflScale = 1.0);
   double chooseDt();
   void checkFinite() const;
   void writeSnapshotNow();

@@ -29,8 +29,9 @@ from sph.snapshot import read_snapshot, snapshot_paths
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 TOLERANCE = 1e-12
-# dimension -> (scene, overrides): a few steps each, with summation_density and constant h
-SCENES = {1: ("cases/sod_cubic_spline.yaml", ["time.end=0.01", "output.every_time=0"]),
+# dimension -> (scene, overrides): a few steps each, with summation_density and constant h (1D: a
+# step below every kernel's predicted stable step, src/time/StabilityLimit.cpp)
+SCENES = {1: ("cases/sod_cubic_spline.yaml", ["time.end=0.01", "time.dt=0.001", "output.every_time=0"]),
           2: ("tests/scenes/blast_2d.yaml", ["time.end=0.005"]),
           3: ("tests/scenes/blast_3d.yaml", ["time.end=0.003"])}
 

@@ -9,6 +9,7 @@
 
 #include "sph/physics/SmoothingLength.hpp"
 #include "sph/scenes/InitialConditions.hpp"
+#include "sph/time/StabilityLimit.hpp"
 #include "sph/time/StokesIntegrator.hpp"
 
 namespace sph {
@@ -19,6 +20,7 @@ Simulation::Simulation(MPI_Comm comm, ParamTree& params, RunOptions options)
   MPI_Comm_size(comm_, &ranks_);
   ParamNode root = params.root();
   scene_ = parseSceneConfig(root, params.source());
+  stabilityCheck_ = readStabilityCheck(root);  // time.stability_check (src/time/StabilityLimit.cpp)
   if (!options_.outputDirectory.empty()) scene_.output.directory = options_.outputDirectory;
   gradientLength_ = kernelGradientLength(scene_.kernel.gradient, scene_.dimension);
   fluid_ = Particles(buildTerms(root));
@@ -61,14 +63,21 @@ Simulation::Simulation(MPI_Comm comm, ParamTree& params, RunOptions options)
     limit_ = collectLimit();
     minLimit_ = limit_;
   }
-  if (scene_.time.mode == TimeConfig::Mode::Fixed && scene_.time.dt > limit_.dt) {
-    std::ostringstream msg;
-    msg << "key 'time.dt' in " << scene_.file << ": the fixed step " << scene_.time.dt << " " << scene_.units.time
-        << " exceeds the stability limit " << limit_.dt << " " << scene_.units.time << " set by " << limit_.limit
-        << " (kernel '" << scene_.kernel.describe() << "', gradient length " << gradientLength_
-        << " h); use time.dt <= " << limit_.dt << " or time.mode: adaptive";
-    throw SceneError(msg.str());
+  // A fixed step above the predicted stable step (the measured stable Courant number of the kernel
+  // on its CFL votes, src/time/StabilityLimit.cpp) is refused before anything is written.
+  if (stabilityCheck_ && scene_.time.mode == TimeConfig::Mode::Fixed) {
+    // With the file's derivatives the terms have not voted here: scale the file's limit as a whole.
+    TimeStepVote stable = limit_;
+    if (derivativesFromFile) stable.dt *= stableCourantNumber(scene_.kernel);
+    else stable = collectLimit(stableCourantNumber(scene_.kernel));
+    checkFixedStepAtStart(scene_, stable, limit_, gradientLength_);
   }
+  if (scene_.time.mode == TimeConfig::Mode::Adaptive && scene_.time.courant > cleanAdaptiveCourant(scene_.kernel) &&
+      rank_ == 0 && !options_.quiet)
+    std::fprintf(stderr,
+                 "sph: warning: time.courant = %g is above %g, the largest Courant number measured clean for kernel "
+                 "'%s' on the seed Sod tube (README, 'Time step')\n",
+                 scene_.time.courant, cleanAdaptiveCourant(scene_.kernel), scene_.kernel.describe().c_str());
 }
 
 Simulation::~Simulation() = default;
@@ -312,8 +321,9 @@ void Simulation::implicitHalfStep(double halfStep) {
     }
 }
 
-TimeStepVote Simulation::collectLimit() {
-  const PhysicsContext ctx = physicsContext();
+TimeStepVote Simulation::collectLimit(double cflScale) {
+  PhysicsContext ctx = physicsContext();
+  ctx.gradientLength *= cflScale;  // the CFL votes scale with the gradient length
   TimeStepVote local;
   for (const auto& term : terms_)  // in a Stokes run only the flow speed limits the step
     if (!stokes_ || term.get() == static_cast<const PhysicsTerm*>(stokes_)) term->voteTimeStep(ctx, local);
