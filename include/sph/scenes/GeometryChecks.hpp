@@ -57,8 +57,9 @@ std::size_t findFirstOutside(const std::vector<Vec3>& pos, const GeometryBox& bo
 /// The first overlapping pair: of the pairs (i, j), i < j, with |x_i,a - x_j,a| < min(reach_i,a,
 /// reach_j,a) on every axis a < dimension (periodic axes by the nearest image), the one of the
 /// smallest j, then the smallest i. A particle with a reach of 0 overlaps nothing. Positions must
-/// lie in the box (findFirstOutside). Expected O(N): a cell hash for each power-of-two level of
-/// reach, each particle searching the 3^d cells around it on its own level and the coarser ones.
+/// lie in the box (findFirstOutside). O(N): cells for each power-of-two level of reach (an array
+/// over the cells the level's particles span, or a hash where the arrays would exceed 8 cells per
+/// particle), each particle searching the 3^d cells around it on its own level and the coarser ones.
 OverlapPair findFirstOverlap(const std::vector<Vec3>& pos, const std::vector<Vec3>& reach, const GeometryBox& box);
 
 /// Refuse (SceneError naming the source's scene key, e.g. initial_conditions.lattices.1) the first
