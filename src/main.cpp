@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sph/Simulation.hpp"
+#include "sph/core/ErrorReport.hpp"
 
 namespace {
 
@@ -103,31 +104,6 @@ extern "C" void onStopSignal(int signal) {
   sph::requestStop(signal);
 }
 
-/// A CollectiveError is raised on every rank, but its cause may be known to one rank only (the
-/// others then say "see rank N"): rank 0 prints its own message and every other rank's that differs
-/// from it (neither is part of the other), prefixed with that rank (collective over comm).
-void reportCollectiveError(MPI_Comm comm, int rank, const char* prefix, const std::string& message) {
-  int ranks = 1;
-  MPI_Comm_size(comm, &ranks);
-  int length = static_cast<int>(message.size());
-  std::vector<int> lengths(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
-  MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, comm);
-  std::string all;
-  if (rank == 0) {
-    for (int r = 1; r < ranks; ++r) offsets[r] = offsets[r - 1] + lengths[r - 1];
-    all.resize(static_cast<std::size_t>(offsets[ranks - 1] + lengths[ranks - 1]));
-  }
-  MPI_Gatherv(message.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, comm);
-  if (rank != 0) return;
-  std::fprintf(stderr, "sph: %s: %s\n", prefix, message.c_str());
-  for (int r = 1; r < ranks; ++r) {
-    const std::string theirs = all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lengths[r]));
-    if (message.find(theirs) == std::string::npos && theirs.find(message) == std::string::npos)
-      std::fprintf(stderr, "sph: rank %d: %s\n", r, theirs.c_str());
-  }
-  std::fflush(stderr);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -150,10 +126,10 @@ int main(int argc, char** argv) {
       if (summary.interrupted) status = 75;
     }
   } catch (const sph::SceneError& e) {
-    reportCollectiveError(MPI_COMM_WORLD, rank, "error", e.what());
+    sph::reportCollectiveError(MPI_COMM_WORLD, "error", e.what(), stderr);
     status = 2;
   } catch (const sph::CollectiveError& e) {
-    reportCollectiveError(MPI_COMM_WORLD, rank, "run failed", e.what());
+    sph::reportCollectiveError(MPI_COMM_WORLD, "run failed", e.what(), stderr);
     status = 3;
   } catch (const std::exception& e) {
     // Raised on this rank alone: the others may wait in a collective, so end them all.

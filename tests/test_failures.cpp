@@ -1,7 +1,9 @@
 // Failure handling of the `sph` binary, run as a separate process on 1 and 2 ranks: a full disk
 // (a small tmpfs as the output directory) ends the run with exit 3 within 30 s, every earlier
 // snapshot readable and no temporary file left; SIGINT is handled like SIGTERM (a checkpoint, exit
-// 75), also on the ranks of an `mpirun -np 2` job, and SIGUSR1 sent to mpirun reaches the ranks.
+// 75), also on the ranks of an `mpirun -np 2` job, and SIGUSR1 sent to mpirun reaches the ranks
+// (these run on 1 rank, each starting its own processes); on 2 ranks, a CollectiveError's cause
+// known to rank 1 only is printed by rank 0.
 #include <gtest/gtest.h>
 #include <mpi.h>
 #include <sys/mount.h>
@@ -11,6 +13,7 @@
 #include <cstring>
 
 #include "process_support.hpp"
+#include "sph/core/ErrorReport.hpp"
 #include "sph/io/Snapshot.hpp"
 #include "sph/io/Xdmf.hpp"
 
@@ -28,6 +31,17 @@ int worldRank() {
   MPI_Comm_rank(MPI_COMM_WORLD, &r);
   return r;
 }
+int worldSize() {
+  int s;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
+
+/// The process tests start their own processes: once, from the 1-rank run of this binary.
+#define ONE_RANK_ONLY()                                                  \
+  do {                                                                   \
+    if (worldSize() > 1) GTEST_SKIP() << "runs in the 1-rank test only"; \
+  } while (0)
 
 /// A tmpfs of `size` (mount(8) syntax: "1m") mounted on a fresh temporary directory for the test's
 /// lifetime; `error` says why not where mounting is not allowed (not root, no CAP_SYS_ADMIN).
@@ -97,25 +111,25 @@ void expectCleanDiskFullFailure(const std::string& size, const std::string& pref
 
 // 1 MiB: snapshot 0 (0.4 MB) fits, snapshot 1 fails inside HDF5's collective write of a dataset.
 TEST(DiskFull, DuringASnapshotExits3WithEarlierSnapshotsIntactOneRank) {
-  if (worldRank() != 0) return;
+  ONE_RANK_ONLY();
   expectCleanDiskFullFailure("1m", "", true);
 }
 
 TEST(DiskFull, DuringASnapshotExits3WithEarlierSnapshotsIntactTwoRanks) {
-  if (worldRank() != 0) return;
+  ONE_RANK_ONLY();
   expectCleanDiskFullFailure("1m", kTwoRanks, true);
 }
 
 // 64 KiB: used_parameters.yaml fits, the space set aside for snapshot 0 does not.
 TEST(DiskFull, AtTheStartExits3AndLeavesNoTemporaryFile) {
-  if (worldRank() != 0) return;
+  ONE_RANK_ONLY();
   expectCleanDiskFullFailure("64k", "", false);
   expectCleanDiskFullFailure("64k", kTwoRanks, false);
 }
 
 // 4 KiB: nothing fits, not even used_parameters.yaml.
 TEST(DiskFull, TextFileThatCannotBeWrittenIsRemoved) {
-  if (worldRank() != 0) return;
+  ONE_RANK_ONLY();
   SmallDisk disk("4k");
   if (!disk.mounted) GTEST_SKIP() << "cannot mount a tmpfs here (" << disk.error << "): needs root or CAP_SYS_ADMIN";
   // Fill the disk completely: a file of random bytes until the write fails.
@@ -171,7 +185,7 @@ void expectCheckpoint(const TempDir& out) {
 }
 
 TEST(Signals, SigintWritesACheckpointAndExits75) {
-  if (worldRank() != 0) return;
+  ONE_RANK_ONLY();
   TempDir out;
   EXPECT_EQ(runAndSignal(out, "", "INT", "launcher"), 75) << slurp(out / "log");
   expectCheckpoint(out);
@@ -180,7 +194,7 @@ TEST(Signals, SigintWritesACheckpointAndExits75) {
 // Under mpirun, a signal to the ranks themselves (what Slurm's srun and --signal do): the ranks
 // checkpoint and exit 75, and mpirun reports 75.
 TEST(Signals, SigintAndSigtermToTheRanksOfAnMpirunJobExit75) {
-  if (worldRank() != 0) return;
+  ONE_RANK_ONLY();
   for (const char* signal : {"INT", "TERM"}) {
     TempDir out;
     EXPECT_EQ(runAndSignal(out, kTwoRanks, signal, "children"), 75) << signal << ": " << slurp(out / "log");
@@ -190,10 +204,42 @@ TEST(Signals, SigintAndSigtermToTheRanksOfAnMpirunJobExit75) {
 
 // SIGUSR1 sent to mpirun is forwarded to the ranks (Open MPI forwards SIGUSR1, not SIGTERM/SIGINT).
 TEST(Signals, SigusrOneToMpirunExits75) {
-  if (worldRank() != 0) return;
+  ONE_RANK_ONLY();
   TempDir out;
   EXPECT_EQ(runAndSignal(out, kTwoRanks, "USR1", "launcher"), 75) << slurp(out / "log");
   expectCheckpoint(out);
+}
+
+// ------------------------------------------------------------------ messages of every rank
+
+/// What rank 0 prints for `message` of this rank (collective); "" on the other ranks.
+std::string reported(const std::string& message) {
+  std::FILE* out = std::tmpfile();
+  reportCollectiveError(MPI_COMM_WORLD, "run failed", message, out);
+  std::string text;
+  std::rewind(out);
+  for (int c; (c = std::fgetc(out)) != EOF;) text += static_cast<char>(c);
+  std::fclose(out);
+  return text;
+}
+
+TEST(ErrorReport, ACauseKnownToRankOneOnlyIsPrintedByRankZero) {
+  if (worldSize() < 2) GTEST_SKIP() << "needs 2 ranks";
+  const std::string text =
+      reported(worldRank() == 1 ? "particle 7 at (0.5, 0.5) m has density -3 kg/m^2" : "see the other ranks' messages");
+  if (worldRank() != 0) return;
+  EXPECT_EQ(text,
+            "sph: run failed: see the other ranks' messages\n"
+            "sph: rank 1: particle 7 at (0.5, 0.5) m has density -3 kg/m^2\n");
+}
+
+TEST(ErrorReport, TheSameMessageOnEveryRankIsPrintedOnce) {
+  if (worldSize() < 2) GTEST_SKIP() << "needs 2 ranks";
+  // Also when a rank adds who reported it (the snapshot writer's agreement does).
+  const std::string text =
+      reported(worldRank() == 0 ? "cannot write 'x.tmp'" : "cannot write 'x.tmp' [reported by rank 0]");
+  if (worldRank() != 0) return;
+  EXPECT_EQ(text, "sph: run failed: cannot write 'x.tmp'\n");
 }
 
 }  // namespace
