@@ -40,7 +40,8 @@ const char* kUsage =
     "  --help, -h           this text\n"
     "On SIGTERM, SIGINT (Ctrl-C) or SIGUSR1 (what Slurm sends before the time limit) the run writes\n"
     "a checkpoint and stops; a second SIGINT or SIGTERM ends it at once. Under mpirun, send SIGUSR1\n"
-    "to mpirun (it forwards it; SIGTERM and SIGINT make mpirun kill the ranks: README, 'Exit status').\n"
+    "to mpirun: it forwards SIGUSR1, while on SIGTERM or SIGINT (Ctrl-C) it kills the ranks a second\n"
+    "later and exits 1 (README, 'Exit status and signals').\n"
     "Exit status: 0 on success, 2 for bad input (scene or command line), 3 when the run fails\n"
     "(blow-up, lost particles, I/O error), 75 when it stopped at a checkpoint (signal or --wall-time).\n";
 
