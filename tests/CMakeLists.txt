@@ -47,6 +47,7 @@ sph_add_test(test_conductivity test_conductivity.cpp RANKS 1 2)
 sph_add_test(test_eos test_eos.cpp RANKS 1)
 sph_add_test(test_initial_conditions_file test_initial_conditions_file.cpp RANKS 1 2)
 sph_add_test(test_geometry_checks test_geometry_checks.cpp RANKS 1)
+sph_add_test(test_watchdog test_watchdog.cpp RANKS 1 2)
 sph_add_test(test_strong_shocks test_strong_shocks.cpp RANKS 1 2)
 
 # The Python package python/sph, found through PYTHONPATH (no pip install needed); each test exits 77

@@ -198,7 +198,8 @@ class Simulation {
   /// The watchdog's check when due; on a failure the last state that passed is written, then it throws.
   void watchOrWriteLastGoodState(bool due);
   /// A signal or the wall-clock limit: checkpoint; true when the run must stop here. The same
-  /// reduction carries rank 0's decision whether a progress line is due (progressDue_).
+  /// reduction carries rank 0's decision whether a progress line is due (progressDue_) and the
+  /// watchdog's alarm of any rank (RunWatchdog::localAlarm).
   bool checkpointIfStopRequested(double wallStart);
   /// Steady-state sampling and checks due at this step; true when the flow is steady.
   bool steadyStateReached();
