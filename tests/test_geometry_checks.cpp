@@ -337,6 +337,17 @@ TEST(GeometryAccepted, NeighboursOneSpacingApartAndMorrisWallLines) {
             "");
 }
 
+TEST(GeometryAccepted, AllowOverlapKeepsDuplicatesButNotParticlesOutside) {
+  const std::string lattice =
+      "    - {material: gas, min: [0.0, 0.0], max: [0.5, 1.0], spacing: 0.05, density: 1.0, pressure: 1.0}\n";
+  EXPECT_EQ(refusal(scene(2, kDomain2d, "  allow_overlap: true\n  lattices:\n" + lattice + lattice)), "");
+  const std::string m = refusal(scene(2, kDomain2d,
+                                      "  allow_overlap: true\n  lattices:\n" + lattice +
+                                          "    - {material: gas, min: [0.0, 0.9], max: [0.5, 1.1], spacing: 0.05, "
+                                          "density: 1.0, pressure: 1.0}\n"));
+  EXPECT_TRUE(has(m, "key 'initial_conditions.lattices.1'") && has(m, "lies outside the domain")) << m;
+}
+
 // ------------------------------------------------------------------ 1e6 particles
 
 TEST(GeometryCheckTime, AMillionParticles) {

@@ -14,6 +14,9 @@ materials:
 initial_conditions:
   builder: file
   file: water_collapse_ic.h5   # beside this file: peers.sh writes it (or --set initial_conditions.file=...)
+  # LAMMPS's data.initial holds 182 pairs of coincident wall particles (two of its wall regions
+  # overlap along the floor); kept, so that both codes run the same particles
+  allow_overlap: true
 kernel: cubic_spline
 smoothing_length: {mode: constant, value: 0.015}
 physics:

@@ -330,7 +330,7 @@ OverlapPair findFirstOverlap(const std::vector<Vec3>& pos, const std::vector<Vec
   return best;
 }
 
-void checkGeometry(const InitialParticles& particles, const SceneConfig& scene) {
+void checkGeometry(const InitialParticles& particles, const SceneConfig& scene, bool allowOverlap) {
   GeometryBox box;
   box.lo = scene.domainMin;
   box.hi = scene.domainMax;
@@ -364,6 +364,7 @@ void checkGeometry(const InitialParticles& particles, const SceneConfig& scene) 
                                      "axes are not wrapped)");
   }
 
+  if (allowOverlap) return;
   std::vector<Vec3> reach(n);
   for (std::size_t si = 0; si < particles.sources.size(); ++si) {
     const ParticleSource& s = particles.sources[si];
@@ -387,9 +388,10 @@ void checkGeometry(const InitialParticles& particles, const SceneConfig& scene) 
       si.node.path().find("boundaries") != std::string::npos || sj.node.path().find("boundaries") != std::string::npos;
   const double fraction = std::min(si.overlapFraction, sj.overlapFraction);
   const std::string other = &si == &sj ? "" : " of " + si.path();
-  const std::string hint = fromFile   ? "a duplicate particle in the file?"
-                           : fromLine ? "a boundary line laid on a lattice or on another line?"
-                                      : "the same lattice listed twice, or overlapping lattices?";
+  const std::string hint =
+      fromFile   ? "a duplicate particle in the file? initial_conditions.allow_overlap: true runs it as it is"
+      : fromLine ? "a boundary line laid on a lattice or on another line?"
+                 : "the same lattice listed twice, or overlapping lattices?";
   sj.node.fail(sj.key, particleText(sj, j) + " at " + vecText(particles.pos[j], d) + " " + unit + " overlaps " +
                            particleText(si, i) + other + " at " + vecText(particles.pos[i], d) + " " + unit +
                            ": they are " + vecText(apart, d) + " " + unit + " apart per axis, closer than " +

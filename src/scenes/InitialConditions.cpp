@@ -75,7 +75,8 @@ InitialParticles buildInitialConditions(const ParamNode& section, const SceneCon
   if (particles.size() == 0) section.fail("builder", "the initial conditions hold no particles");
   if (section.has("regions")) applyMaterialRegions(section.child("regions"), scene, particles);
   if (section.has("boundaries")) addBoundaryLines(section.child("boundaries"), scene, particles);
-  checkGeometry(particles, scene);
+  // allow_overlap: for a file known to hold duplicates that must be kept (a peer code's example).
+  checkGeometry(particles, scene, section.get<bool>("allow_overlap", false));
   return particles;
 }
 

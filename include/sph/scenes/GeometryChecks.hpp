@@ -63,8 +63,8 @@ std::size_t findFirstOutside(const std::vector<Vec3>& pos, const GeometryBox& bo
 OverlapPair findFirstOverlap(const std::vector<Vec3>& pos, const std::vector<Vec3>& reach, const GeometryBox& box);
 
 /// Refuse (SceneError naming the source's scene key, e.g. initial_conditions.lattices.1) the first
-/// particle outside the domain, then the first overlapping pair (reach = overlap fraction of the
-/// particle's source x its spacing).
-void checkGeometry(const InitialParticles& particles, const SceneConfig& scene);
+/// particle outside the domain, then, unless `allowOverlap` (initial_conditions.allow_overlap), the
+/// first overlapping pair (reach = overlap fraction of the particle's source x its spacing).
+void checkGeometry(const InitialParticles& particles, const SceneConfig& scene, bool allowOverlap = false);
 
 }  // namespace sph

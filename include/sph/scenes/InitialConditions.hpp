@@ -59,7 +59,8 @@ using SceneBuilder = std::function<InitialParticles(const ParamNode& section, co
 
 /// Build the particles of `initial_conditions`: the fluid from the builder (key `builder`, default
 /// `lattices`), then the boundary particles of the optional `boundaries` list; then refuse
-/// particles outside the domain and overlapping particles (checkGeometry, GeometryChecks.hpp).
+/// particles outside the domain and, unless `allow_overlap`, overlapping particles (checkGeometry,
+/// GeometryChecks.hpp).
 InitialParticles buildInitialConditions(const ParamNode& section, const SceneConfig& scene);
 
 /// Names of the registered builders.
