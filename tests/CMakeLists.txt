@@ -33,12 +33,14 @@ sph_add_test(test_riemann test_riemann.cpp RANKS 1)
 sph_add_test(test_snapshot test_snapshot.cpp RANKS 1 2)
 sph_add_test(test_snapshot_format test_snapshot_format.cpp RANKS 1 2)
 sph_add_test(test_scene test_scene.cpp RANKS 1 2)
+sph_add_test(test_scene_input test_scene_input.cpp RANKS 1)
 sph_add_test(test_neighbours test_neighbours.cpp RANKS 1)
 sph_add_test(test_parallel test_parallel.cpp RANKS 2 3 4)
 sph_add_test(test_timestep test_timestep.cpp RANKS 1)
 sph_add_test(test_sod test_sod.cpp RANKS 1 2)
 sph_add_test(test_cli test_cli.cpp RANKS 1)
 sph_add_test(test_restart test_restart.cpp RANKS 1 2)
+sph_add_test(test_failures test_failures.cpp RANKS 1 2)
 sph_add_test(test_physics_terms test_physics_terms.cpp RANKS 1)
 sph_add_test(test_decomposition test_decomposition.cpp RANKS 1)
 sph_add_test(test_steady_state test_steady_state.cpp RANKS 1 2)
@@ -49,6 +51,17 @@ sph_add_test(test_initial_conditions_file test_initial_conditions_file.cpp RANKS
 sph_add_test(test_geometry_checks test_geometry_checks.cpp RANKS 1)
 sph_add_test(test_watchdog test_watchdog.cpp RANKS 1 2)
 sph_add_test(test_strong_shocks test_strong_shocks.cpp RANKS 1 2)
+
+# hostile_corpus_commands: the hostile command lines of tools/hostile_corpus.sh (non-regular,
+# missing and oversized scene files; bad --output, --set, --restart, --wall-time and initial-condition
+# files) on 1 and 2 ranks, three at a time (so a refusal may take 10 s here, 5 s when run alone):
+# each must exit 2 with an `sph: error:` line, none may crash, hang or be accepted. The scenes of
+# tests/bad_scenes are test_scene's (in process, on 1 and 2 ranks); `bash tools/hostile_corpus.sh`
+# runs them through the binary as well.
+add_test(NAME hostile_corpus_commands
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/hostile_corpus.sh --sph $<TARGET_FILE:sph> --commands-only
+                 --jobs 3 --timeout 20 --slow 10)
+set_tests_properties(hostile_corpus_commands PROPERTIES TIMEOUT 300)
 
 # The Python package python/sph, found through PYTHONPATH (no pip install needed); each test exits 77
 # (skipped) without numpy/h5py. python_cavity_reference: the cavity reference solution;
@@ -72,9 +85,6 @@ if(Python3_Interpreter_FOUND)
     ENVIRONMENT "${SPH_PYTHON_ENV};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()
 
-# python_ecosystem: swiftsimio and yt open the solver's 1D, 2D and 3D snapshots unchanged (densities
-# with their units and values, a yt particle plot and a 3D SlicePlot); exits 77 (skipped, saying
-# why) without swiftsimio or yt (bash tools/install_deps.sh --python installs them).
 # python_stokes_reference: the finite-element Stokes reference of the sinking blob (Taylor-Hood
 # against an exact solution, against a stream-function solve); exits 77 (skipped) without scikit-fem.
 if(Python3_Interpreter_FOUND)
@@ -84,6 +94,9 @@ if(Python3_Interpreter_FOUND)
     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
 endif()
 
+# python_ecosystem: swiftsimio and yt open the solver's 1D, 2D and 3D snapshots unchanged (densities
+# with their units and values, a yt particle plot and a 3D SlicePlot); exits 77 (skipped, saying
+# why) without swiftsimio or yt (bash tools/install_deps.sh --python installs them).
 if(Python3_Interpreter_FOUND)
   add_test(NAME python_ecosystem
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_ecosystem.py $<TARGET_FILE:sph>)
