@@ -65,6 +65,7 @@ void Simulation::restart(const std::string& requested) {
     closedir(dir);
     path = newestSnapshot(comm_, requested);
   }
+  requireRegularFile(path, "--restart snapshot", UINTMAX_MAX);  // a FIFO would block the open
   SnapshotContents snap;
   try {
     snap = readSnapshot(comm_, path, fluid_.layoutPtr(), true);  // every field this scene needs to continue

@@ -233,6 +233,8 @@ InitialParticles IcFileReader::build() {
   const std::vector<double> velocity = s_.vector("velocity", d, std::vector<double>(d, 0.0));
   const std::vector<double> shift = s_.vector("shift", d, std::vector<double>(d, 0.0));
 
+  if (std::error_code ec; std::filesystem::exists(path_, ec) && !std::filesystem::is_regular_file(path_, ec))
+    fail("file", "is not a regular file (a directory, a device or a FIFO, which would block the open)");
   if (!std::ifstream(path_, std::ios::binary).good()) fail("file", "cannot open (no such file, or not readable)");
   QuietHdf5 quiet;
   if (H5Fis_hdf5(path_.c_str()) <= 0) fail("file", "is not an HDF5 file");
