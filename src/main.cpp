@@ -75,7 +75,8 @@ CommandLine parse(int argc, char** argv) {
     };
     if (arg == "--help" || arg == "-h") cl.help = true;
     else if (arg == "--version") cl.version = true;
-    else if (arg == "--output") cl.options.outputDirectory = nonEmpty("--output", "a directory");
+    else if (arg == "--output")
+      sph::requireDirectoryPath(cl.options.outputDirectory = nonEmpty("--output", "a directory"), "--output");
     else if (arg == "--set") cl.overrides.push_back(value("--set"));
     else if (arg.rfind("--set=", 0) == 0) cl.overrides.push_back(arg.substr(6));
     else if (arg == "--quiet") cl.options.quiet = true;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <set>
 #include <sstream>
 #include <string>
@@ -265,6 +266,20 @@ void requireRegularFile(const std::string& path, const std::string& what, std::u
   if (static_cast<std::uintmax_t>(st.st_size) > maxBytes)
     throw SceneError(what + " '" + path + "' holds " + sizeText(static_cast<std::uintmax_t>(st.st_size)) +
                      ", beyond the limit of " + sizeText(maxBytes));
+}
+
+void requireDirectoryPath(const std::string& path, const std::string& what) {
+  namespace fs = std::filesystem;
+  for (fs::path p = fs::path(path).lexically_normal(); !p.empty(); p = p.parent_path()) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(p, ec);
+    if (fs::exists(st)) {
+      if (!fs::is_directory(st))
+        throw SceneError(what + " '" + path + "': '" + p.string() + "' exists and is not a directory");
+      return;
+    }
+    if (p == p.parent_path()) return;
+  }
 }
 
 std::string readRegularFile(const std::string& path, const std::string& what, std::uintmax_t maxBytes) {

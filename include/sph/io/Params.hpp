@@ -32,6 +32,10 @@ constexpr std::uintmax_t kMaxSceneFileBytes = 16u << 20;
 /// most `maxBytes`; `what` names the file in messages ("scene file"). Looks at the path only (stat),
 /// so a FIFO or /dev/zero is refused without reading or blocking.
 void requireRegularFile(const std::string& path, const std::string& what, std::uintmax_t maxBytes);
+/// Throw SceneError when the directory `path` could not be created because it, or a directory above
+/// it, exists as something other than a directory (a regular file, a device); `what` names the
+/// setting in the message ("--output"). Permissions and full disks are left to the run (exit 3).
+void requireDirectoryPath(const std::string& path, const std::string& what);
 /// The contents of `path` after requireRegularFile, opened without blocking and read to the limit.
 std::string readRegularFile(const std::string& path, const std::string& what, std::uintmax_t maxBytes);
 /// Refuse, before yaml-cpp builds a node tree from it, YAML text that is more than one document,
