@@ -47,7 +47,8 @@ time:
 output: {directory: output/cavity_seed_r0_2e-5, every_time: 0.5}
 decomposition: {type: slab, axis: 0}
 # The Lennard-Jones push at the start throws the corner particles at up to 92 c (0.92 m/s at step 3,
-# 920 times the lid speed; below 8.2 c after step 100, measured to t = 0.014 s), far above the
-# watchdog's default speed limit of 10 c, which stops this scene at step 1: the scene knowingly
-# starts this way (the seed's r0), so it raises the limit (README, 'Run watchdog').
+# 920 times the lid speed; below 8.2 c after step 100, 0.085 c after step 4000; measured to
+# t = 0.3 s), far above the watchdog's default speed limit of 10 c, which stops this scene at step
+# 1: the scene knowingly starts this way (the seed's r0), so it raises the limit (README, 'Run
+# watchdog').
 watchdog: {speed_factor: 200}
