@@ -237,11 +237,14 @@ void Simulation::buildNeighbours(bool rebuild) {
   MPI_Allreduce(&hMaxLocal, &hMax, 1, MPI_DOUBLE, MPI_MAX, comm_);
   const double reach = scene_.kernel.support() * hMax + skin;
   for (int a = 0; a < scene_.dimension; ++a)
-    if (scene_.periodic[a] && scene_.domainMax[a] - scene_.domainMin[a] < 2.0 * reach)
-      throw CollectiveError("the periodic axis " + std::to_string(a) +
-                            " of the domain is shorter than two kernel "
-                            "supports (" +
-                            std::to_string(2.0 * reach) + "): make the box longer or h smaller");
+    if (scene_.periodic[a] && scene_.domainMax[a] - scene_.domainMin[a] < 2.0 * reach) {
+      const std::string what = "the periodic axis " + std::to_string(a) +
+                               " of the domain is shorter than two kernel supports (" + std::to_string(2.0 * reach) +
+                               "): make the box longer or h smaller";
+      // At step 0 the h is the scene's (smoothing_length, or eta and the spacing): bad input.
+      if (step_ == 0) throw SceneError("key 'domain.periodic' in " + scene_.file + ": " + what);
+      throw CollectiveError(what);
+    }
   exchange_.buildHalo(fluid_, *decomposition_, reach);
 
   CellGrid grid;
