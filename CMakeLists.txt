@@ -23,6 +23,13 @@ if(SPH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The libFuzzer targets of fuzz/ (clang only; tools/fuzz.sh): everything compiled with coverage
+# instrumentation for the fuzzer and with ASan/UBSan.
+option(SPH_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang; see tools/fuzz.sh)" OFF)
+if(SPH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(MPI REQUIRED COMPONENTS CXX C)
 set(HDF5_PREFER_PARALLEL ON)
@@ -56,6 +63,9 @@ if(SPH_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 add_subdirectory(benchmarks)
+if(SPH_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # Every compiled target of this project must carry the warning flags: fail the configure step
 # when one does not link sph_warnings.

@@ -11,8 +11,28 @@ namespace {
 
 using namespace snapshot_hdf5;
 
+/// Bounds on what the header may hold (the writer's are a few values and short names): a larger
+/// attribute is refused as corrupt before anything is allocated for it.
+constexpr hssize_t kMaxHeaderValues = 1 << 16;
+constexpr std::size_t kMaxStringBytes = 1 << 16;
+
+/// Whether `obj` has the attribute; a lookup that fails (a corrupt object header) is an error, not
+/// "absent", so that a damaged file is never read as one of another layout.
+bool hasAttr(const Checker& c, hid_t obj, const std::string& where, const std::string& name) {
+  const htri_t r = H5Aexists(obj, name.c_str());
+  if (r < 0) c.fail("cannot look up attribute " + where + "/" + name + " (file corrupt?)");
+  return r > 0;
+}
+
+/// Whether the link `name` below `loc` (named `path` in messages) exists; a failed lookup is an error.
+bool hasLink(const Checker& c, hid_t loc, const std::string& name, const std::string& path) {
+  const htri_t r = H5Lexists(loc, name.c_str(), H5P_DEFAULT);
+  if (r < 0) c.fail("cannot look up " + path + " (file corrupt?)");
+  return r > 0;
+}
+
 Handle openAttr(const Checker& c, hid_t obj, const std::string& where, const std::string& name) {
-  if (H5Aexists(obj, name.c_str()) <= 0) c.fail("missing attribute " + where + "/" + name);
+  if (!hasAttr(c, obj, where, name)) c.fail("missing attribute " + where + "/" + name);
   return c.make(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + where + "/" + name);
 }
 
@@ -50,6 +70,9 @@ std::string readStringAttr(const Checker& c, hid_t obj, const std::string& where
   }
   const std::size_t size = H5Tget_size(type.get());
   if (size == 0) c.fail("get size of attribute " + what);
+  if (size > kMaxStringBytes)
+    c.fail("attribute " + what + " is a string of " + std::to_string(size) + " bytes, beyond the " +
+           std::to_string(kMaxStringBytes) + " a header string may have (corrupt file?)");
   c.ok(H5Tset_size(mem.get(), size), "set string size");
   std::string buf(size, '\0');
   c.ok(H5Aread(attr.get(), mem.get(), &buf[0]), "read attribute " + what);
@@ -63,23 +86,47 @@ herr_t collectName(hid_t, const char* name, const H5A_info_t*, void* out) {
 
 // ---------------------------------------------------------------- reading
 
+/// Refuses a dataset without filters (compression) that stores fewer bytes than `n` rows of
+/// `components` values of `type` need: its count or shape is corrupt, or it was never wholly written.
+void checkStored(const Checker& c, hid_t dataset, hid_t type, hsize_t n, hsize_t components, const std::string& what) {
+  Handle dcpl = c.make(H5Dget_create_plist(dataset), H5Pclose, "get creation properties of " + what);
+  const int filters = H5Pget_nfilters(dcpl.get());
+  if (filters < 0) c.fail("get filters of " + what);
+  if (filters > 0 || n == 0) return;  // compressed: its stored size says nothing about its count
+  const std::size_t valueSize = H5Tget_size(type);
+  if (valueSize == 0) c.fail("get type size of " + what);
+  const hsize_t stored = H5Dget_storage_size(dataset);
+  if (stored / valueSize / components < n)  // divisions: n x components x valueSize may overflow
+    c.fail("truncated dataset: " + what + " stores " + std::to_string(stored) + " bytes, fewer than its " +
+           std::to_string(n) + " x " + std::to_string(components) + " values of " + std::to_string(valueSize) +
+           " bytes need (file truncated or corrupt?)");
+}
+
 /// Reads the datasets of the fields of `p`'s layout. A missing dataset is an error for the core
 /// fields every run writes, and, with `strict`, for every field a restart needs; other missing
-/// datasets leave their field zero. The names of the datasets read go to `found`.
+/// datasets leave their field zero. The names of the datasets read go to `found`. Every dataset's
+/// shape, type and stored size is checked before `p` is sized, so that a corrupt count `n` is
+/// refused instead of allocated.
 void readGroup(const Checker& c, hid_t file, const char* groupName, std::uint64_t n, Particles& p, bool strict,
                std::vector<std::string>& found, const double offset[3]) {
-  p.resize(static_cast<std::size_t>(n));
-  p.nOwned = p.size();
-  if (H5Lexists(file, groupName + 1, H5P_DEFAULT) <= 0) {
+  p.resize(0);
+  p.nOwned = 0;
+  if (!hasLink(c, file, groupName + 1, groupName)) {
     if (n == 0) return;
     c.fail(std::string("missing group ") + groupName + " (NumPart_Total says " + std::to_string(n) + ")");
   }
   Handle g = c.make(H5Gopen2(file, groupName, H5P_DEFAULT), H5Gclose, std::string("open group ") + groupName);
   const std::shared_ptr<const StateLayout> always = StateDeclaration().layout();  // the core fields of every run
-  for (const DatasetColumn& column : datasetColumns(p)) {
-    const FieldSpec& f = *column.spec;
+  struct Present {
+    std::size_t column;  ///< index into datasetColumns(p)
+    Handle dataset;
+  };
+  std::vector<Present> present;
+  const std::vector<DatasetColumn> columns = datasetColumns(p);
+  for (std::size_t ci = 0; ci < columns.size(); ++ci) {
+    const FieldSpec& f = *columns[ci].spec;
     const std::string what = std::string(groupName) + "/" + f.dataset;
-    if (H5Lexists(g.get(), f.dataset.c_str(), H5P_DEFAULT) <= 0) {
+    if (!hasLink(c, g.get(), f.dataset, what)) {
       bool required = strict && f.restart;
       for (int k = 0; k < kFieldCount; ++k)
         if (always->has(static_cast<Field>(k)) && fieldSpec(static_cast<Field>(k)).dataset == f.dataset)
@@ -102,15 +149,27 @@ void readGroup(const Checker& c, hid_t file, const char* groupName, std::uint64_
     Handle type = c.make(H5Dget_type(d.get()), H5Tclose, "get type of " + what);
     const H5T_class_t cls = H5Tget_class(type.get());
     if (cls != H5T_INTEGER && cls != H5T_FLOAT) c.fail("wrong type: " + what + " is not numeric");
+    checkStored(c, d.get(), type.get(), n, comps, what);
+    present.push_back({ci, std::move(d)});
+  }
+  try {
+    p.resize(static_cast<std::size_t>(n));
+  } catch (const std::bad_alloc&) {
+    c.fail(std::string("cannot allocate memory for the ") + std::to_string(n) + " particles of " + groupName);
+  }
+  p.nOwned = p.size();
+  const std::vector<DatasetColumn> sized = datasetColumns(p);
+  for (const Present& entry : present) {
+    const FieldSpec& f = *sized[entry.column].spec;
     if (n > 0)
-      c.ok(H5Dread(d.get(), memType(f.type), H5S_ALL, H5S_ALL, H5P_DEFAULT, column.data),
-           "read dataset " + what + " (file truncated or corrupt?)");
+      c.ok(H5Dread(entry.dataset.get(), memType(f.type), H5S_ALL, H5S_ALL, H5P_DEFAULT, sized[entry.column].data),
+           "read dataset " + std::string(groupName) + "/" + f.dataset + " (file truncated or corrupt?)");
     found.push_back(f.dataset);
   }
   // Back to the solver's frame: the exact positions where the writer kept them, else the shift undone.
   if (n == 0) return;
   const std::string solver = std::string(groupName) + "/" + kSolverCoordinates;
-  if (H5Lexists(g.get(), kSolverCoordinates, H5P_DEFAULT) > 0) {
+  if (hasLink(c, g.get(), kSolverCoordinates, solver)) {
     Handle d = c.make(H5Dopen2(g.get(), kSolverCoordinates, H5P_DEFAULT), H5Dclose, "open dataset " + solver);
     Handle space = c.make(H5Dget_space(d.get()), H5Sclose, "get dataspace of " + solver);
     hsize_t dims[2] = {0, 0};
@@ -135,36 +194,37 @@ SnapshotContents readFile(const std::string& path, const std::shared_ptr<const S
                        "cannot open as HDF5 (truncated or corrupt file)");
   SnapshotContents out;
   SnapshotHeader& h = out.header;
-  if (H5Lexists(file.get(), "Header", H5P_DEFAULT) <= 0) c.fail("missing group /Header");
+  if (!hasLink(c, file.get(), "Header", "/Header")) c.fail("missing group /Header");
   Handle g = c.make(H5Gopen2(file.get(), "/Header", H5P_DEFAULT), H5Gclose, "open group /Header");
   std::int32_t dim = 0;
   double box[3], lo[3], offset[3] = {0, 0, 0};
   readNumAttr(c, g.get(), "/Header", "Time", H5T_NATIVE_DOUBLE, &h.time, 1);
   readNumAttr(c, g.get(), "/Header", "Step", H5T_NATIVE_INT64, &h.step, 1);
-  const bool solverDim = H5Aexists(g.get(), "SolverDimension") > 0;  // SWIFT layout: Dimension is 3
+  const bool solverDim = hasAttr(c, g.get(), "/Header", "SolverDimension");  // SWIFT layout: Dimension is 3
   readNumAttr(c, g.get(), "/Header", solverDim ? "SolverDimension" : "Dimension", H5T_NATIVE_INT32, &dim, 1);
   // NumPart_Total: 7 entries (SWIFT layout) or 2 (files written before it); fluid and boundary first.
   std::vector<std::uint64_t> num;
   {
     Handle attr = openAttr(c, g.get(), "/Header", "NumPart_Total");
     const hssize_t n = attrPoints(c, attr.get(), "/Header/NumPart_Total");
-    if (n < 2) c.fail("wrong shape: attribute /Header/NumPart_Total has " + std::to_string(n) + " values, expected 7");
+    if (n < 2 || n > kMaxHeaderValues)
+      c.fail("wrong shape: attribute /Header/NumPart_Total has " + std::to_string(n) + " values, expected 7");
     num.resize(static_cast<std::size_t>(n));
     c.ok(H5Aread(attr.get(), H5T_NATIVE_UINT64, num.data()), "read attribute /Header/NumPart_Total");
   }
   // The scene's domain: DomainMin/DomainSize (SWIFT layout, whose BoxSize is the file's box), or
   // the BoxMin/BoxSize of older files (whose coordinates were not shifted).
-  const bool swiftLayout = H5Aexists(g.get(), "DomainMin") > 0;
+  const bool swiftLayout = hasAttr(c, g.get(), "/Header", "DomainMin");
   readNumAttr(c, g.get(), "/Header", swiftLayout ? "DomainSize" : "BoxSize", H5T_NATIVE_DOUBLE, box, 3);
   readNumAttr(c, g.get(), "/Header", swiftLayout ? "DomainMin" : "BoxMin", H5T_NATIVE_DOUBLE, lo, 3);
-  if (H5Aexists(g.get(), "CoordinateOffset") > 0)
+  if (hasAttr(c, g.get(), "/Header", "CoordinateOffset"))
     readNumAttr(c, g.get(), "/Header", "CoordinateOffset", H5T_NATIVE_DOUBLE, offset, 3);
   h.dimension = dim;
   h.boxSize = {box[0], box[1], box[2]};
   h.boxMin = {lo[0], lo[1], lo[2]};
   h.scene = readStringAttr(c, g.get(), "/Header", "Scene");
   h.kernel = readStringAttr(c, g.get(), "/Header", "Kernel");
-  if (H5Aexists(g.get(), "LengthUnit") > 0) {
+  if (hasAttr(c, g.get(), "/Header", "LengthUnit")) {
     h.units.length = readStringAttr(c, g.get(), "/Header", "LengthUnit");
     h.units.mass = readStringAttr(c, g.get(), "/Header", "MassUnit");
     h.units.time = readStringAttr(c, g.get(), "/Header", "TimeUnit");
@@ -186,6 +246,9 @@ SnapshotContents readFile(const std::string& path, const std::shared_ptr<const S
     const H5T_class_t cls = H5Tget_class(type.get());
     if (cls != H5T_FLOAT && cls != H5T_INTEGER) continue;  // only numeric extras are ours
     const hssize_t points = attrPoints(c, attr.get(), "/Header/" + name);
+    if (points > kMaxHeaderValues)
+      c.fail("attribute /Header/" + name + " has " + std::to_string(points) + " values, beyond the " +
+             std::to_string(kMaxHeaderValues) + " a header attribute may have (corrupt file?)");
     if (cls == H5T_INTEGER && points == 1) {  // e.g. RestartSnapshotIndex
       std::int64_t value = 0;
       c.ok(H5Aread(attr.get(), H5T_NATIVE_INT64, &value), "read attribute /Header/" + name);
@@ -198,7 +261,7 @@ SnapshotContents readFile(const std::string& path, const std::shared_ptr<const S
   }
   c.ok(g.close(), "close group /Header");
 
-  if (H5Lexists(file.get(), "Units", H5P_DEFAULT) <= 0) c.fail("missing group /Units");
+  if (!hasLink(c, file.get(), "Units", "/Units")) c.fail("missing group /Units");
   if (!swiftLayout) {  // files before the SWIFT layout: the unit names as strings in /Units
     Handle u = c.make(H5Gopen2(file.get(), "/Units", H5P_DEFAULT), H5Gclose, "open group /Units");
     h.units.length = readStringAttr(c, u.get(), "/Units", "Length");
