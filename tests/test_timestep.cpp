@@ -158,7 +158,8 @@ TEST(TimeStep, FixedStepPushedAboveTheLimitStopsBeforeBlowingUp) {
 }
 
 TEST(TimeStep, CollapsedStepStopsTheRun) {
-  ParamTree t = sodScene({"time.mode=adaptive", "time.dt=0", "time.dt_min=1.0"});
+  // dt_min below the end time (input rule) and above the first adaptive step, 0.3 x 0.0079 s
+  ParamTree t = sodScene({"time.mode=adaptive", "time.dt=0", "time.dt_min=0.1"});
   Simulation sim(MPI_COMM_WORLD, t, kQuiet);
   EXPECT_THROW(sim.step(), CollectiveError);
 }
