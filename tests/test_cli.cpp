@@ -235,7 +235,9 @@ TEST(Cli, UnstableFixedStepIsRefusedWithTheLimit) {
   EXPECT_EQ(r.status, 2) << SHOW(r);
   EXPECT_TRUE(contains(r.err, "stability limit")) << SHOW(r);
   EXPECT_TRUE(contains(r.err, "time.dt")) << SHOW(r);
-  EXPECT_TRUE(contains(r.err, "stability limit " + limit.str())) << "limit " << limit.str() << ": " << SHOW(r);
+  // The limit the solver computes is the Courant-1 limit; the fixed step is held to the measured
+  // stable fraction of it, and the message gives both.
+  EXPECT_TRUE(contains(r.err, "Courant-1 limit " + limit.str() + " s")) << "limit " << limit.str() << ": " << SHOW(r);
   EXPECT_TRUE(snapshotsIn(out / "run").empty()) << "a refused run wrote a snapshot into " << (out / "run");
 }
 
