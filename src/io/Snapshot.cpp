@@ -406,25 +406,31 @@ void writeSnapshot(MPI_Comm comm, const std::string& path, const SnapshotHeader&
     }
     throw;
   }
+  // Rank 0: the snapshot's XDMF file first, then the rename, so that a snapshot is there with its
+  // XDMF file or not at all (a full disk may strike at either); then the run's collection.
   std::string err;
   if (rank == 0) {
+    const std::string xmf = xdmfPathFor(path);
+    bool renamed = false;
     try {
       ::unlink(reservePathFor(tmp).c_str());
-      if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::remove(tmp.c_str());
-        throw std::runtime_error("snapshot '" + path + "': cannot rename '" + tmp + "' to it: " + why);
-      }
       const std::size_t slash = path.find_last_of('/');
       const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-      writeXdmf(xdmfPathFor(path), base, header.time,
+      writeXdmf(xmf, base, header.time,
                 {xdmfGrid("Fluid", kGroupNames[0], counts[0], fluid, header, frame),
                  xdmfGrid("Boundary", kGroupNames[1], counts[1], boundary ? *boundary : fluid, header, frame)});
+      if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const std::string why = std::strerror(errno);
+        std::remove(xmf.c_str());
+        throw std::runtime_error("snapshot '" + path + "': cannot rename '" + tmp + "' to it: " + why);
+      }
+      renamed = true;
       // The run's temporal collection (snapshots.xmf), for snapshot_NNNN.h5 files only.
       const int index = snapshotIndexOf(path);
       if (index >= 0) writeRunXdmf(slash == std::string::npos ? "." : path.substr(0, slash), index);
     } catch (const std::exception& e) {
       err = e.what();
+      if (!renamed) std::remove(tmp.c_str());
     }
   }
   agree(comm, err);

@@ -35,9 +35,10 @@ struct SnapshotHeader {
 
 /// Collective over comm. Writes the OWNED particles [0, nOwned) of each rank, each rank's block at
 /// its offset (MPI_Exscan of counts), with collective MPI-IO transfers. The file is written to
-/// path + ".tmp" and renamed to path by rank 0 after it is closed, then rank 0 writes the XDMF file
-/// beside it (xdmfPathFor(path)). boundary may be nullptr or empty over all ranks: then /PartType1
-/// is omitted. Throws std::runtime_error (on every rank) naming the file and the failing operation.
+/// path + ".tmp"; when it is closed rank 0 writes the XDMF file beside it (xdmfPathFor(path)),
+/// then renames it to path (a snapshot is complete with its XDMF file, or absent). boundary may be
+/// nullptr or empty over all ranks: then /PartType1 is omitted. Throws std::runtime_error (on every
+/// rank) naming the file and the failing operation; no temporary file is left behind.
 void writeSnapshot(MPI_Comm comm, const std::string& path, const SnapshotHeader& header, const Particles& fluid,
                    const Particles* boundary);
 
