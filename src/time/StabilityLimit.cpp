@@ -55,8 +55,9 @@ void checkFixedStepAtStart(const SceneConfig& scene, const TimeStepVote& stable,
       << " exceeds the stability limit " << stable.dt << " " << unit << " set by " << stable.limit << " (kernel '"
       << scene.kernel.describe() << "', gradient length " << gradientLength << " h";
   if (stable.dt < courantOne.dt)
-    msg << ", measured stable Courant number " << stableCourantNumber(scene.kernel) << " of the Courant-1 limit "
-        << courantOne.dt << " " << unit;
+    msg << ": " << stableCourantNumber(scene.kernel)
+        << ", its measured stable Courant number, times the stability limit " << courantOne.dt << " " << unit
+        << " at Courant number 1";
   msg << "); use time.dt <= " << stable.dt << " or time.mode: adaptive";
   throw SceneError(msg.str());
 }
