@@ -49,7 +49,7 @@ def limits(sph, out, kernel):
     """(Courant-1 limit at t = 0, predicted stable step) from the refusal of a huge fixed step."""
     _, _, text = run(sph, out, kernel, ["time.dt=1e3"])
     pred = re.search(r"exceeds the stability limit ([0-9.eE+-]+) s", text)
-    one = re.search(r"times the stability limit ([0-9.eE+-]+) s at Courant number 1", text)
+    one = re.search(r"times the Courant-1 limit ([0-9.eE+-]+) s", text)
     if not pred:
         sys.exit("no refusal of time.dt = 1e3 s for kernel %s:\n%s" % (kernel, text))
     return (float(one.group(1)) if one else float(pred.group(1))), float(pred.group(1))

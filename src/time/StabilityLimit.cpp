@@ -56,8 +56,7 @@ void checkFixedStepAtStart(const SceneConfig& scene, const TimeStepVote& stable,
       << scene.kernel.describe() << "', gradient length " << gradientLength << " h";
   if (stable.dt < courantOne.dt)
     msg << ": " << stableCourantNumber(scene.kernel)
-        << ", its measured stable Courant number, times the stability limit " << courantOne.dt << " " << unit
-        << " at Courant number 1";
+        << ", its measured stable Courant number, times the Courant-1 limit " << courantOne.dt << " " << unit;
   msg << "); use time.dt <= " << stable.dt << " or time.mode: adaptive";
   throw SceneError(msg.str());
 }
