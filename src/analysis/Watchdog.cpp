@@ -319,7 +319,8 @@ std::string RunWatchdog::report() const {
   if (!config_.enabled) return "";
   std::ostringstream out;
   out.precision(3);
-  out << "watchdog: " << checks_ << " checks passed; largest drift: mass " << largestMassDrift_;
+  out << "watchdog: " << checks_ << (checks_ == 1 ? " check" : " checks") << " passed; largest drift: mass "
+      << largestMassDrift_;
   if (momentum_[0] || momentum_[1] || momentum_[2]) out << ", momentum " << largestMomentumDrift_ << " of M v_ref";
   if (energy_) out << ", energy " << largestEnergyDrift_;
   out << "; largest speed " << largestMach_ << " v_ref";
