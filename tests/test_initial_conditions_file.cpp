@@ -368,7 +368,7 @@ TEST(IcFile, SnapshotFedBackWithItsDerivativesContinuesAsARestartWouldWithViscos
 
 TEST(IcFile, SnapshotFedBackWithItsDerivativesContinuesAVariableSmoothingLengthRun) {
   SharedDir dir;
-  const std::vector<std::string> variableH = {"smoothing_length={mode: variable, eta: 1.2}", "time.dt=0.001"};
+  const std::vector<std::string> variableH = {"smoothing_length={mode: variable, eta: 1.2}", "time.dt=0.0005"};
   std::vector<std::string> o = sodOverrides(kFullPhysics);
   o.insert(o.end(), variableH.begin(), variableH.end());
   const GatheredParticles whole = runSod(o, dir / "whole");
