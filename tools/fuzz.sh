@@ -4,7 +4,7 @@
 # and the snapshot reader of --restart, seeded with snapshots the solver writes for fuzz/seed_scenes
 # and the reproducers in tests/bad_snapshots. Prints, per target, the executions, executions per
 # second, coverage and crashes; exits 1 when a target crashed, hung (10 s per input) or ran out of
-# memory (2 GiB), with the reproducer's path. Environment: SPH_FUZZ_BUILD_DIR (default build-fuzz),
+# memory (2 GiB resident), with the reproducer's path. Environment: SPH_FUZZ_BUILD_DIR (default build-fuzz),
 # SPH_FUZZ_TARGETS (default "scene_loader snapshot_reader"), SPH_FUZZ_JOBS (build jobs).
 # Reproduce a finding: BUILD/fuzz/fuzz_TARGET CRASH_FILE.
 set -euo pipefail
@@ -14,7 +14,11 @@ build="${SPH_FUZZ_BUILD_DIR:-build-fuzz}"
 targets="${SPH_FUZZ_TARGETS:-scene_loader snapshot_reader}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 # Leak reports are off: Open MPI's own allocations at exit are reported as leaks and are not this code's.
-export ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Memory: an input may use at most 2 GiB (-rss_limit_mb), but a single allocation may be larger
+# (-malloc_limit_mb, allocator_may_return_null): HDF5 1.10 allocates what a corrupt size field says
+# (4 GiB for a local heap, tests/bad_snapshots/local_heap_size_4gib.h5) before it finds the file
+# shorter and fails; untouched, such an allocation costs nothing, and a failed one is an error.
+export ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 bash tools/install_deps.sh
 if ! command -v clang++ > /dev/null; then
@@ -78,13 +82,15 @@ for target in $targets; do
   runlog="$build/fuzz-$target.log"
   echo "fuzzing $target for $seconds s (log: $runlog)"
   rc=0
+  start=$SECONDS
   "$build/fuzz/fuzz_$target" "$corpus" "${existing[@]}" "${extra[@]}" -max_total_time="$seconds" -timeout=10 \
-    -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" > "$runlog" 2>&1 || rc=$?
+    -rss_limit_mb=2048 -malloc_limit_mb=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" > "$runlog" 2>&1 || rc=$?
+  elapsed=$((SECONDS - start))
   execs="$(grep -aoE 'stat::number_of_executed_units: *[0-9]+' "$runlog" | grep -aoE '[0-9]+$' || true)"
   rate="$(grep -aoE 'stat::average_exec_per_sec: *[0-9]+' "$runlog" | grep -aoE '[0-9]+$' || true)"
   last="$(grep -aE '^#[0-9]+' "$runlog" | tail -1 || true)"
   cov="$(sed -nE 's/.*cov: ([0-9]+) ft: ([0-9]+) corp: ([0-9]+).*/\1 edges, \2 features, \3 inputs in the corpus/p' <<< "$last")"
-  line="$target: ${execs:-?} executions in $seconds s (${rate:-?} exec/s), coverage ${cov:-?}"
+  line="$target: ${execs:-?} executions in $elapsed s (${rate:-?} exec/s), coverage ${cov:-?}"
   if [ "$rc" -ne 0 ]; then
     status=1
     found="$(grep -aoE "Test unit written to [^ ]+" "$runlog" | tail -1 | sed 's/Test unit written to //')"

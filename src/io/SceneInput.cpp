@@ -236,7 +236,9 @@ void screenYaml(const std::string& text, const std::string& source, bool command
   YAML::Parser parser(in);
   Screen screen(source, commandLine, keyPrefix);
   try {
-    while (parser.HandleNextDocument(screen)) {
+    // Stop at the first refusal: yaml-cpp 0.7 reads a stray ',' as one more empty document at every
+    // call, without end (found by fuzz/fuzz_scene_loader; tests/bad_scenes/stray_comma_documents.yaml).
+    while (screen.firstRefusal().empty() && parser.HandleNextDocument(screen)) {
     }
   } catch (const YAML::DeepRecursion& e) {
     throw SceneError((commandLine ? source : source + ":" + std::to_string(e.mark.line + 1)) +
