@@ -55,6 +55,20 @@ std::unique_ptr<StokesFlow> makeStokesFlow(const ParamNode& root, const SceneCon
   if (settings.maxInnerIterations <= 0) stokes.fail("max_inner_iterations", "must be positive");
   settings.innerTolerance = stokes.inRange("inner_tolerance", settings.innerTolerance, 1e-6, 1.0);
   settings.stabilisation = stokes.inRange("pressure_stabilisation", settings.stabilisation, 0.0, 10.0);
+  if (stokes.has("wall_box")) {
+    const ParamNode box = stokes.child("wall_box");
+    const auto lo = box.vector("min", static_cast<std::size_t>(scene.dimension));
+    const auto hi = box.vector("max", static_cast<std::size_t>(scene.dimension));
+    settings.wallBox = true;
+    for (int a = 0; a < scene.dimension; ++a) {
+      const auto k = static_cast<std::size_t>(a);
+      settings.wallMin[a] = lo[k];
+      settings.wallMax[a] = hi[k];
+      if (!(hi[k] > lo[k])) box.fail("max", "must exceed min on every axis");
+    }
+  }
+  settings.extrapolateWallPressure =
+      stokes.choice("wall_pressure", "unknown", {"unknown", "extrapolated"}) == "extrapolated";
   const bool midpoint = stokes.choice("advection", "midpoint", {"midpoint", "euler"}) == "midpoint";
   // time.courant applies to h / |v|; its solver-wide default is 0.3, the Stokes default 0.25.
   const double courantScale = time.has("courant") ? 1.0 : 0.25 / scene.time.courant;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "sph/neighbours/PairView.hpp"
@@ -23,7 +24,26 @@ struct StokesOperators {
   std::size_t owned;
 
   bool isFluid(std::size_t j) const { return !p.isBoundary[j]; }
+  bool extrapolated;  ///< wall pressures extrapolated from the fluid (else unknowns of their own)
   bool hasPressure(std::size_t j) const { return work.hasPressure[j] > 0.5; }
+  /// A pressure unknown: a fluid particle, or (wall pressure as unknowns) a wall particle with a fluid neighbour.
+  bool isUnknown(std::size_t j) const { return extrapolated ? isFluid(j) : hasPressure(j); }
+
+  /// Before a gradient: the halo of q, and with extrapolated wall pressures q_w = sum_f W_wf q_f / sum_f W_wf
+  /// on the owned wall particles (Adami, Hu & Adams 2012, J. Comput. Phys. 231:7057, eq. 27 without the
+  /// body-force term: the reduced body force vanishes at the walls), then the halo again.
+  void preparePressure(PhysicsContext& ctx, std::vector<double>& q) const {
+    ctx.refreshHalo(q, 1);
+    if (!extrapolated) return;
+    for (std::size_t i = 0; i < owned; ++i) {
+      if (isFluid(i) || !hasPressure(i)) continue;
+      double sum = 0.0;
+      for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
+        if (isFluid(nl.index[k])) sum += nl.W[k] * q[nl.index[k]];
+      q[i] = work.shepard[i] * sum;
+    }
+    ctx.refreshHalo(q, 1);
+  }
 
   /// out_i = (K v)_i for the owned fluid particles, v over fluid particles only (wall entries ignored).
   void viscous(const std::vector<double>& v, std::vector<double>& out) const {
@@ -69,7 +89,7 @@ struct StokesOperators {
   /// out_i = (B v)_i = V_i sum_j V_j (v_i - v_j) . grad_i W_ij for the owned particles with a pressure;
   /// v over every particle (3 values each); `fluidOnly`: wall entries count as 0 (the unknowns' part),
   /// otherwise only the wall entries count (the Dirichlet part).
-  void divergence(const std::vector<double>& v, bool fluidOnly, std::vector<double>& out) const {
+  void divergence(PhysicsContext& ctx, const std::vector<double>& v, bool fluidOnly, std::vector<double>& out) const {
     auto value = [&](std::size_t j) {
       if (isFluid(j) != fluidOnly) return Vec3{};
       return Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
@@ -85,8 +105,40 @@ struct StokesOperators {
       }
       out[i] = d;
     }
+    if (!extrapolated) return;
+    // the transpose of the extrapolation: each wall row, weighted by W_wk / sum_f W_wf, onto fluid row k
+    std::vector<double>& wall = work.wallRow;
+    for (std::size_t i = 0; i < owned; ++i) wall[i] = isFluid(i) ? 0.0 : out[i] * work.shepard[i];
+    ctx.refreshHalo(wall, 1);
+    for (std::size_t i = 0; i < owned; ++i) {
+      if (!isFluid(i)) {
+        out[i] = 0.0;
+        continue;
+      }
+      double add = 0.0;
+      for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
+        if (!isFluid(nl.index[k])) add += nl.W[k] * wall[nl.index[k]];
+      out[i] += add;
+    }
   }
 };
+
+/// Distance of x inside the box [lo, hi] to its nearest face (0 outside).
+double distanceInside(const Vec3& lo, const Vec3& hi, const Vec3& x, int dimension) {
+  double d = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < dimension; ++a) d = std::min(d, std::min(x[a] - lo[a], hi[a] - x[a]));
+  return std::max(d, 0.0);
+}
+
+/// Distance of x outside the box [lo, hi] to the box (0 inside).
+double distanceOutside(const Vec3& lo, const Vec3& hi, const Vec3& x, int dimension) {
+  double d2 = 0.0;
+  for (int a = 0; a < dimension; ++a) {
+    const double e = std::max({lo[a] - x[a], x[a] - hi[a], 0.0});
+    d2 += e * e;
+  }
+  return std::sqrt(d2);
+}
 
 double sumOver(PhysicsContext& ctx, double local) { return ctx.sumOverRanks ? ctx.sumOverRanks(local) : local; }
 
@@ -155,10 +207,10 @@ long solveViscous(PhysicsContext& ctx, const StokesOperators& op, const std::vec
 void removeMean(PhysicsContext& ctx, const StokesOperators& op, std::vector<double>& q, double count) {
   double s = 0.0;
   for (std::size_t i = 0; i < op.owned; ++i)
-    if (op.hasPressure(i)) s += q[i];
+    if (op.isUnknown(i)) s += q[i];
   const double mean = sumOver(ctx, s) / count;
   for (std::size_t i = 0; i < op.owned; ++i)
-    if (op.hasPressure(i)) q[i] -= mean;
+    if (op.isUnknown(i)) q[i] -= mean;
 }
 
 }  // namespace
@@ -169,21 +221,30 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   const NeighbourList& nl = ctx.neighbours;
   const auto& materials = ctx.scene.materials;
   const std::size_t owned = p.nOwned, all = p.size();
-  StokesOperators op{p, nl, work, owned};
+  StokesOperators op{p, nl, work, owned, settings.extrapolateWallPressure};
   auto viscosity = [&](std::size_t j) { return materials[static_cast<std::size_t>(p.material[j])].viscosity; };
 
-  // Volumes and the pressure unknowns (fluid, or a wall particle with a fluid neighbour), halo included.
+  // Volumes, the particles with a pressure (fluid, or a wall particle with a fluid neighbour) and the
+  // wall particles' Shepard factors 1 / sum_f W_wf, halo included.
   work.volume.assign(all, 0.0);
   work.hasPressure.assign(all, 0.0);
+  work.shepard.assign(all, 0.0);
+  work.wallRow.assign(all, 0.0);
   for (std::size_t j = 0; j < all; ++j) work.volume[j] = p.mass[j] / p.rho[j];
   double pressureCount = 0.0;
   for (std::size_t i = 0; i < owned; ++i) {
     bool carries = op.isFluid(i);
     for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1] && !carries; ++k) carries = op.isFluid(nl.index[k]);
     work.hasPressure[i] = carries ? 1.0 : 0.0;
-    pressureCount += work.hasPressure[i];
+    if (op.isUnknown(i)) pressureCount += 1.0;
+    if (op.isFluid(i) || !carries) continue;
+    double weight = 0.0;
+    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k)
+      if (op.isFluid(nl.index[k])) weight += nl.W[k];
+    work.shepard[i] = weight > 0.0 ? 1.0 / weight : 0.0;
   }
   ctx.refreshHalo(work.hasPressure, 1);
+  ctx.refreshHalo(work.shepard, 1);
   pressureCount = sumOver(ctx, pressureCount);
 
   // Morris pair weights (eq. 8), the Jacobi diagonal, and F = m a + sum_{wall j} w_ij v_j.
@@ -195,12 +256,24 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
     const double mui = viscosity(i);
     double diagonal = 0.0;
     Vec3 f = p.mass[i] * p.accel[i];
+    const double di =
+        settings.wallBox ? distanceInside(settings.wallMin, settings.wallMax, p.pos[i], ctx.scene.dimension) : 0.0;
     forEachNeighbour(p, nl, i, [&](const PairView& pair) {
       const double w =
           morrisWeight(-work.volume[i] * work.volume[pair.j] * (mui + viscosity(pair.j)), pair.G, pair.r2, pair.hij);
       work.weight[pair.k] = w;
-      diagonal += w;
-      if (!op.isFluid(pair.j)) f += w * p.vel[pair.j];
+      if (op.isFluid(pair.j)) {
+        diagonal += w;
+        return;
+      }
+      // wall pair: v_j - v_wall = -(d_j / d_i) (v_i - v_wall), so w (v_i - v_j) = w beta (v_i - v_wall)
+      // (Morris, Fox & Zhu 1997, section 3.1, beta = min(1.5, 1 + d_j / d_i)); beta = 1 without a wall box
+      double beta = 1.0;
+      if (settings.wallBox && di > 0.0)
+        beta = std::min(
+            1.5, 1.0 + distanceOutside(settings.wallMin, settings.wallMax, p.pos[pair.j], ctx.scene.dimension) / di);
+      diagonal += beta * w;
+      f += (beta * w) * p.vel[pair.j];
     });
     work.kDiagonal[i] = diagonal > 0.0 ? diagonal : 1.0;
     for (int a = 0; a < 3; ++a) work.force[3 * i + static_cast<std::size_t>(a)] = f[a];
@@ -212,9 +285,9 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   if (settings.stabilisation > 0.0) {
     work.stabilisationWeight.assign(nl.index.size(), 0.0);
     for (std::size_t i = 0; i < owned; ++i) {
-      if (!op.hasPressure(i)) continue;
+      if (!op.isUnknown(i)) continue;
       forEachNeighbour(p, nl, i, [&](const PairView& pair) {
-        if (!op.hasPressure(pair.j)) return;
+        if (!op.isUnknown(pair.j)) return;
         const double prefactor = -settings.stabilisation * pair.hij * pair.hij * work.volume[i] * work.volume[pair.j] *
                                  0.5 * (1.0 / viscosity(i) + 1.0 / viscosity(pair.j));
         work.stabilisationWeight[pair.k] = morrisWeight(prefactor, pair.G, pair.r2, pair.hij);
@@ -232,7 +305,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   for (std::size_t j = 0; j < all; ++j)
     for (int a = 0; a < 3; ++a) v[3 * j + static_cast<std::size_t>(a)] = p.vel[j][a];
   std::vector<double>& g = work.z;  // z is free until the outer iteration starts
-  op.divergence(v, false, g);
+  op.divergence(ctx, v, false, g);
   for (std::size_t i = 0; i < owned; ++i) g[i] = -g[i];
   // First guess of v: the particles' velocities (the last step's solution); then v0 = K^-1 F.
   for (std::size_t i = 0; i < owned; ++i)
@@ -250,7 +323,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
     for (std::size_t i = 0; i < owned; ++i) dK[3 * i] = op.isFluid(i) ? work.kDiagonal[i] : 0.0;
     ctx.refreshHalo(dK, 3);
     for (std::size_t k = 0; k < owned; ++k) {
-      if (!op.hasPressure(k)) continue;
+      if (!op.isUnknown(k)) continue;
       Vec3 self{};
       double s = 0.0;
       forEachNeighbour(p, nl, k, [&](const PairView& pair) {
@@ -265,35 +338,35 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   // Outer CG on S p = B K^-1 F - g from p = 0: r = B v0 - g, z = P M^-1 r, M^-1 = mu_i / V_i.
   std::vector<double>&r = work.residual, &z = work.z, &d = work.direction, &Sd = work.product;
   ctx.refreshHalo(v, 3);
-  op.divergence(v, true, r);
+  op.divergence(ctx, v, true, r);
   for (std::size_t i = 0; i < owned; ++i) r[i] -= g[i];
   removeMean(ctx, op, r, pressureCount);
   // Warm start from the pressure the particles carry (the last solve's): v0 -= K^-1 B^T p0, r -= (S + C) p0.
   double rzReference = 0.0;
   bool warm = false;
   for (std::size_t i = 0; i < owned; ++i) {
-    work.pressure[i] = op.hasPressure(i) ? p.pressure[i] : 0.0;
+    work.pressure[i] = op.isUnknown(i) ? p.pressure[i] : 0.0;
     warm = warm || work.pressure[i] != 0.0;
   }
   warm = sumOver(ctx, warm ? 1.0 : 0.0) > 0.0;
   if (warm) {
     removeMean(ctx, op, work.pressure, pressureCount);
-    for (std::size_t i = 0; i < owned; ++i) z[i] = op.hasPressure(i) ? r[i] / work.schurDiagonal[i] : 0.0;
+    for (std::size_t i = 0; i < owned; ++i) z[i] = op.isUnknown(i) ? r[i] / work.schurDiagonal[i] : 0.0;
     for (std::size_t i = 0; i < owned; ++i) rzReference += r[i] * z[i];
     rzReference = sumOver(ctx, rzReference);
-    ctx.refreshHalo(work.pressure, 1);
+    op.preparePressure(ctx, work.pressure);
     op.gradient(work.pressure, work.gradient);
     std::fill(work.correction.begin(), work.correction.end(), 0.0);
     inner += solveViscous(ctx, op, work.gradient, work.correction, innerTolerance, settings.maxInnerIterations);
     ctx.refreshHalo(work.correction, 3);
-    op.divergence(work.correction, true, Sd);
+    op.divergence(ctx, work.correction, true, Sd);
     op.addStabilisation(work.pressure, Sd);
     for (std::size_t i = 0; i < owned; ++i) r[i] -= Sd[i];
     for (std::size_t c = 0; c < 3 * owned; ++c) v[c] -= work.correction[c];
     removeMean(ctx, op, r, pressureCount);
   }
   auto precondition = [&]() {
-    for (std::size_t i = 0; i < owned; ++i) z[i] = op.hasPressure(i) ? r[i] / work.schurDiagonal[i] : 0.0;
+    for (std::size_t i = 0; i < owned; ++i) z[i] = op.isUnknown(i) ? r[i] / work.schurDiagonal[i] : 0.0;
     removeMean(ctx, op, z, pressureCount);
     double rz = 0.0;
     for (std::size_t i = 0; i < owned; ++i) rz += r[i] * z[i];
@@ -306,17 +379,18 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   const double target = settings.tolerance * settings.tolerance * rz0;
   int iteration = 0;
   while (rz > target && rz > 0.0 && iteration < settings.maxIterations) {
-    ctx.refreshHalo(d, 1);
+    op.preparePressure(ctx, d);
     op.gradient(d, work.gradient);
     std::fill(work.correction.begin(), work.correction.end(), 0.0);
     inner += solveViscous(ctx, op, work.gradient, work.correction, innerTolerance, settings.maxInnerIterations);
     ctx.refreshHalo(work.correction, 3);
-    op.divergence(work.correction, true, Sd);
+    op.divergence(ctx, work.correction, true, Sd);
     op.addStabilisation(d, Sd);
     double dSd = 0.0;
     for (std::size_t i = 0; i < owned; ++i) dSd += d[i] * Sd[i];
     const double alpha = rz / sumOver(ctx, dSd);
     for (std::size_t i = 0; i < owned; ++i) {
+      if (!op.isUnknown(i)) continue;
       work.pressure[i] += alpha * d[i];
       r[i] -= alpha * Sd[i];
     }
@@ -328,7 +402,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
                    inner);
     const double beta = rzNew / rz;
     rz = rzNew;
-    for (std::size_t i = 0; i < owned; ++i) d[i] = z[i] + beta * d[i];
+    for (std::size_t i = 0; i < owned; ++i) d[i] = op.isUnknown(i) ? z[i] + beta * d[i] : 0.0;
     ++iteration;
   }
   const double relative = rz0 > 0.0 ? std::sqrt(rz / rz0) : 0.0;
@@ -340,7 +414,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
     throw CollectiveError(msg.str());
   }
   // v = K^-1 (F - B^T p) for the final p (the updates above carry the inner solves' errors).
-  ctx.refreshHalo(work.pressure, 1);
+  op.preparePressure(ctx, work.pressure);
   op.gradient(work.pressure, work.gradient);
   for (std::size_t c = 0; c < 3 * owned; ++c) work.gradient[c] = work.force[c] - work.gradient[c];
   inner += solveViscous(ctx, op, work.gradient, v, innerTolerance, settings.maxInnerIterations);

@@ -14,14 +14,22 @@ struct StokesSettings {
   int maxIterations = 1000;        ///< outer (Schur-complement) CG iterations before the run stops with an error
   int maxInnerIterations = 20000;  ///< inner (viscous block) CG iterations per solve
   double innerTolerance = 1e-2;    ///< inner relative tolerance, in units of the outer one
-  double stabilisation = 0.0;      ///< beta of the pressure stabilisation C (0: none)
+  /// No-slip walls on the faces of [wallMin, wallMax] (fluid inside): the wall particles' velocity in the
+  /// viscous block is extrapolated by the wall distances (Morris et al. 1997, section 3.1); else prescribed.
+  bool wallBox = false;
+  /// Wall pressures extrapolated from the fluid (Shepard), with the divergence the exact transpose of that
+  /// gradient; false: every wall particle with a fluid neighbour carries a pressure unknown and a div v = 0 row.
+  bool extrapolateWallPressure = false;
+  Vec3 wallMin{}, wallMax{};
+  double stabilisation = 0.0;  ///< beta of the pressure stabilisation C (0: none)
 };
 
 /// Buffers of the solve, sized once and kept between steps.
 struct StokesWorkspace {
   std::vector<double> weight, stabilisationWeight;  ///< Morris pair weights w_ij (per neighbour entry)
-  std::vector<double> kDiagonal, volume, hasPressure,
-      schurDiagonal;                                    ///< sum_j w_ij; V = m / rho; 1 where p is an unknown
+  /// sum_j w_ij; V = m / rho; 1 where the operators see a pressure; the Schur diagonal; wall 1 / sum_f W_wf;
+  /// the wall rows of the divergence (scratch)
+  std::vector<double> kDiagonal, volume, hasPressure, schurDiagonal, shepard, wallRow;
   std::vector<double> force, velocity, pressure;        ///< F (3 per owned), v (3 per particle), p (per particle)
   std::vector<double> residual, z, direction, product;  ///< outer CG (pressure space)
   std::vector<double> gradient, correction;             ///< B^T d (3 per owned), K^-1 B^T d (3 per particle)

@@ -1,0 +1,164 @@
+// The Stokes-regime integrator (time.integrator: stokes) against independent truths: the discrete
+// momentum balance and div v = 0 of its coupled solve recomputed by brute force over all pairs with
+// the kernel formula itself; 1 rank against 2 ranks; the t = 0 speed of the coarse sinking blob
+// against the finite-element Stokes solution (python/sph/stokes_reference.py).
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sph/Simulation.hpp"
+#include "sph/kernels/Kernels.hpp"
+
+using namespace sph;
+
+namespace {
+
+const RunOptions kQuiet{"", false, true};
+
+/// A unit box of n x n fluid particles (dx = 1/n m, h = 1.2 dx) with three rows of wall particles at
+/// rest, mu = 1 Pa s, and a blob of radius 0.25 m at (0.5, 0.6) m of rest density 1.5 kg/m^2 in fluid
+/// of 1 kg/m^2 under g = 1 m/s^2 (buoyancy).
+std::string stokesBox(int n, double tolerance, const std::string& advection = "euler",
+                      const std::string& wallPressure = "unknown") {
+  const double dx = 1.0 / n, w = 3 * dx;
+  std::ostringstream s;
+  s.precision(17);
+  s << "scene: stokes_box\ndimension: 2\nunits: {length: m, mass: kg, time: s}\n"
+    << "domain: {min: [" << -w << ", " << -w << "], max: [" << 1 + w << ", " << 1 + w << "]}\n"
+    << "materials:\n"
+    << "  - {name: fluid, rest_density: 1.0, viscosity: 1.0, eos: {type: tait, sound_speed: 1.0, gamma: 1.0}}\n"
+    << "  - {name: blob, rest_density: 1.5, viscosity: 1.0, eos: {type: tait, sound_speed: 1.0, gamma: 1.0}}\n"
+    << "  - {name: wall, rest_density: 1.0, viscosity: 1.0, eos: {type: tait, sound_speed: 1.0, gamma: 1.0}}\n"
+    << "initial_conditions:\n  lattices:\n"
+    << "    - {material: fluid, min: [0.0, 0.0], max: [1.0, 1.0], spacing: " << dx << ", density: 1.0}\n"
+    << "    - {material: wall, boundary: true, min: [" << -w << ", 1.0], max: [" << 1 + w << ", " << 1 + w
+    << "], spacing: " << dx << ", density: 1.0}\n"
+    << "    - {material: wall, boundary: true, min: [" << -w << ", " << -w << "], max: [" << 1 + w
+    << ", 0.0], spacing: " << dx << ", density: 1.0}\n"
+    << "    - {material: wall, boundary: true, min: [" << -w << ", 0.0], max: [0.0, 1.0], spacing: " << dx
+    << ", density: 1.0}\n"
+    << "    - {material: wall, boundary: true, min: [1.0, 0.0], max: [" << 1 + w << ", 1.0], spacing: " << dx
+    << ", density: 1.0}\n"
+    << "  regions:\n    - {material: blob, shape: circle, center: [0.5, 0.6], radius: 0.25, density: 1.5, mass: "
+    << 1.5 * dx * dx << "}\n"
+    << "kernel: wendland_c2\nsmoothing_length: {mode: constant, value: " << 1.2 * dx << "}\n"
+    << "physics:\n  buoyancy: {g: [0.0, -1.0], ambient_density: 1.0, materials: [blob]}\n"
+    << "time: {integrator: stokes, stokes: {tolerance: " << tolerance << ", advection: " << advection
+    << ", wall_pressure: " << wallPressure << "}, end: 1.0e3, progress_every: 100000}\n";
+  return s.str();
+}
+
+/// grad_i W_ij of the Wendland C2 kernel in 2D, written out (not through the neighbour list).
+Vec3 gradW(const Vec3& xij, double h) {
+  const double r = norm(xij);
+  if (r <= 0.0 || r >= 2.0 * h) return Vec3{};
+  const double dWdr = WendlandC2Kernel::sigma(2) / (h * h) * WendlandC2Kernel::dfdq(r / h, 2) / h;
+  return (dWdr / r) * xij;
+}
+
+}  // namespace
+
+// The solve's v and p satisfy the discrete equations of StokesSolver.hpp, each recomputed here by
+// brute force over every pair: the momentum balance
+//   -sum_j V_i V_j (p_i + p_j) grad_i W_ij + sum_j w_ij (v_j - v_i) + m_i a_i = 0
+// (w_ij the Morris weight) at every fluid particle, and sum_j V_j (v_j - v_i) . grad_i W_ij = 0 at every
+// particle with a pressure; the flow is not trivially zero.
+TEST(StokesSolve, SatisfiesTheDiscreteMomentumBalanceAndDivergence) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) return;
+  ParamTree t = ParamTree::fromString(stokesBox(12, 1e-10), "stokes_box.yaml");
+  Simulation sim(MPI_COMM_SELF, t, kQuiet);  // the constructor solves at t = 0
+  const Particles& p = sim.fluid();
+  const std::size_t n = p.nOwned;
+  const double h = p.h[0];
+  double forceScale = 0.0, speed = 0.0, worstMomentum = 0.0, worstDivergence = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!p.isBoundary[i]) {
+      forceScale = std::max(forceScale, p.mass[i] * norm(p.accel[i]));
+      speed = std::max(speed, norm(p.vel[i]));
+    }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double Vi = p.mass[i] / p.rho[i];
+    Vec3 residual = p.mass[i] * p.accel[i];
+    double divergence = 0.0;
+    bool fluidNeighbour = false;
+    for (std::size_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      const Vec3 xij = p.pos[i] - p.pos[j];
+      const double r2 = norm2(xij);
+      if (r2 >= 4.0 * h * h) continue;
+      const Vec3 g = gradW(xij, h);
+      const double Vj = p.mass[j] / p.rho[j];
+      fluidNeighbour = fluidNeighbour || !p.isBoundary[j];
+      divergence += Vj * dot(p.vel[j] - p.vel[i], g);
+      if (p.isBoundary[i]) continue;
+      residual -= (Vi * Vj * (p.pressure[i] + p.pressure[j])) * g;
+      const double w = -Vi * Vj * 2.0 * dot(xij, g) / (r2 + 0.01 * h * h);  // mu_i + mu_j = 2 Pa s
+      residual += w * (p.vel[j] - p.vel[i]);
+    }
+    if (!p.isBoundary[i]) worstMomentum = std::max(worstMomentum, norm(residual) / forceScale);
+    if (!p.isBoundary[i] || fluidNeighbour)
+      worstDivergence = std::max(worstDivergence, std::fabs(divergence) * h / speed);
+  }
+  // a flow, not v = 0: the Stokes scale drho g R^2 / mu is 0.03125 m/s (the blob fills half the box, so
+  // the walls slow it to 0.077 of that here)
+  EXPECT_GT(speed, 0.03 * 0.03125);
+  EXPECT_LT(worstMomentum, 1e-8);
+  EXPECT_LT(worstDivergence, 1e-6);
+}
+
+// The same flow and two steps of advection on 2 ranks and on 1: the solves sum their dot products in
+// another order, so they agree to the solver tolerance, not bit for bit.
+TEST(StokesSolve, OneRankAgreesWithTwo) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size < 2) GTEST_SKIP() << "needs 2 or more ranks";
+  // extrapolated wall pressures: the Schur complement stays well conditioned once the lattice is disturbed
+  const std::string text = stokesBox(12, 1e-11, "midpoint", "extrapolated");
+  ParamTree t = ParamTree::fromString(text, "stokes_box.yaml");
+  Simulation parallel(MPI_COMM_WORLD, t, kQuiet);
+  parallel.step();
+  parallel.step();
+  const GatheredParticles par = parallel.gather();
+  if (rank != 0) return;
+  ParamTree ts = ParamTree::fromString(text, "stokes_box.yaml");
+  Simulation serial(MPI_COMM_SELF, ts, kQuiet);
+  serial.step();
+  serial.step();
+  const GatheredParticles ser = serial.gather();
+  ASSERT_EQ(par.id, ser.id);
+  double worstV = 0.0, worstX = 0.0, vmax = 0.0;
+  for (std::size_t i = 0; i < ser.id.size(); ++i) vmax = std::max(vmax, norm(ser.vel[i]));
+  for (std::size_t i = 0; i < ser.id.size(); ++i) {
+    worstV = std::max(worstV, norm(par.vel[i] - ser.vel[i]) / vmax);
+    worstX = std::max(worstX, norm(par.pos[i] - ser.pos[i]));
+  }
+  EXPECT_GT(vmax, 0.0);
+  EXPECT_LT(worstV, 1e-10);
+  EXPECT_LT(worstX, 1e-10 * 1.0);  // metres, in a 1 m box
+}
+
+// The seed's blob (cases/blob_stokes_20.yaml: 20 x 20, mu = 5e3 Pa s) at t = 0 against the FE Stokes
+// solution (python3 -m sph.stokes_reference --grid 20: Taylor-Hood, converged to 0.05 %), both taken
+// at the particles (the 20 x 20 cell centres): the FE maximum there is 1.943023e-5 m/s at mu = 1 Pa s.
+// Measured ratios SPH / FE at the same points: 1.050 (20 x 20), 1.015 (40 x 40), 1.030 (80 x 80), L2
+// differences 0.153, 0.061, 0.036 (README, 'Stokes regime'): the max speed is not converging
+// monotonically, so the bound is the coarse grid's measured error, 5.0 %, plus 1 % (6 %).
+TEST(StokesSolve, CoarseBlobSpeedAgainstFiniteElements) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/blob_stokes_20.yaml");
+  t.applyOverride("time.stokes.tolerance=1e-5");
+  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
+  const GatheredParticles g = sim.gather();
+  if (rank != 0) return;
+  double vmax = 0.0;
+  for (const Vec3& v : g.vel) vmax = std::max(vmax, norm(v));
+  const double fe = 1.943023e-5 / 5.0e3;
+  EXPECT_NEAR(vmax / fe, 1.0, 0.06);
+}
