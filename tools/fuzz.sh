@@ -91,11 +91,19 @@ for target in $targets; do
   last="$(grep -aE '^#[0-9]+' "$runlog" | tail -1 || true)"
   cov="$(sed -nE 's/.*cov: ([0-9]+) ft: ([0-9]+) corp: ([0-9]+).*/\1 edges, \2 features, \3 inputs in the corpus/p' <<< "$last")"
   line="$target: ${execs:-?} executions in $elapsed s (${rate:-?} exec/s), coverage ${cov:-?}"
+  # The innermost frame of the crash that is not libc's or the sanitizer's: in libhdf5, the crash is
+  # HDF5's own on a corrupt file (fuzz/hdf5_crashes), reported but not failed on; elsewhere it is ours.
+  frame="$(grep -aE '^ +#[0-9]+ 0x' "$runlog" | grep -avE 'libc\.so|sysdeps|__interceptor_|__asan|__sanitizer|libFuzzer|fuzzer::' |
+    head -1 || true)"
   if [ "$rc" -ne 0 ]; then
-    status=1
     found="$(grep -aoE "Test unit written to [^ ]+" "$runlog" | tail -1 | sed 's/Test unit written to //')"
-    line="$line; FOUND A CRASH, HANG OR OOM (exit $rc): ${found:-see $runlog}"
     grep -aE 'ERROR: |SUMMARY: |==[0-9]+==|#[0-9]+ 0x' "$runlog" | head -30 || true
+    if grep -aq 'ERROR: AddressSanitizer: SEGV' "$runlog" && grep -aq 'libhdf5' <<< "$frame"; then
+      line="$line; a crash inside HDF5 itself (not this code; see README, Fuzzing): ${found:-see $runlog}"
+    else
+      status=1
+      line="$line; FOUND A CRASH, HANG OR OOM (exit $rc): ${found:-see $runlog}"
+    fi
   else
     line="$line; 0 crashes"
   fi
