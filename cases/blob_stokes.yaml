@@ -31,7 +31,7 @@ physics:
 time:
   integrator: stokes
   # tolerance 1e-3: the t = 0 velocity then agrees with the 1e-5 solve to 1e-4 (README, 'Stokes regime')
-  stokes: {tolerance: 1.0e-3, advection: euler}
-  end: 2.0e5
+  stokes: {tolerance: 1.0e-3, advection: midpoint}
+  end: 3.0e5
   progress_every: 10
 output: {directory: output/blob_stokes, every_time: 1.0e4}
