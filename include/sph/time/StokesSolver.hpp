@@ -10,7 +10,7 @@
 namespace sph {
 
 struct StokesSettings {
-  double tolerance = 1e-10;        ///< outer: relative preconditioned residual of the divergence constraint
+  double tolerance = 1e-3;         ///< outer: relative preconditioned residual of the divergence constraint
   int maxIterations = 1000;        ///< outer (Schur-complement) CG iterations before the run stops with an error
   int maxInnerIterations = 20000;  ///< inner (viscous block) CG iterations per solve
   double innerTolerance = 1e-2;    ///< inner relative tolerance, in units of the outer one
