@@ -3,10 +3,12 @@
 // tube and a 2D box with walls; a run killed while writing loses nothing earlier and resumes;
 // SIGTERM and the wall-clock limit write a checkpoint; a blow-up writes the last good state.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 #include <mpi.h>
 
 #include <cmath>
 #include <csignal>
+#include <vector>
 
 #include "particle_message.hpp"
 #include "process_support.hpp"
@@ -289,6 +291,27 @@ TEST(Restart, RefusesSnapshotsThatDoNotFit) {
   }
   // a directory without snapshots
   EXPECT_THROW(runScene(MPI_COMM_WORLD, "cases/sod_cubic_spline.yaml", {}, dir + "/z", dir + "/x"), SceneError);
+  // a material id beyond the scene's materials (the scene has one)
+  if (worldRank() == 0) {
+    fs::copy_file(dir + "/snapshot_0001.h5", dir + "/material.h5");
+    const hid_t file = H5Fopen((dir + "/material.h5").c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+    const hid_t set = H5Dopen2(file, "/PartType0/MaterialIDs", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(set);
+    std::vector<int> ids(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+    H5Dread(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, ids.data());
+    ids[3] = 7;
+    H5Dwrite(set, H5T_NATIVE_INT, H5S_ALL, H5S_ALL, H5P_DEFAULT, ids.data());
+    H5Sclose(space);
+    H5Dclose(set);
+    H5Fclose(file);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  try {
+    runScene(MPI_COMM_WORLD, "cases/sod_cubic_spline.yaml", {}, dir + "/w", dir + "/material.h5");
+    FAIL() << "a snapshot with material 7 was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("the material 7"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Failure, BlowUpStopsWithParticleAndFieldAndWritesTheLastGoodState) {

@@ -82,6 +82,13 @@ void Simulation::restart(const std::string& requested) {
     all.isBoundary.back() = 1;
   }
   all.nOwned = all.size();
+  // The materials index the scene's list: a snapshot of another scene (or a corrupt one) is refused.
+  for (std::size_t k = 0; k < all.size(); ++k)
+    if (all.material[k] < 0 || static_cast<std::size_t>(all.material[k]) >= scene_.materials.size())
+      throw SceneError("--restart: snapshot '" + path + "' gives particle id " + std::to_string(all.id[k]) +
+                       " the material " + std::to_string(all.material[k]) + ", but scene " + scene_.file + " has " +
+                       std::to_string(scene_.materials.size()) + " materials (0 to " +
+                       std::to_string(scene_.materials.size() - 1) + ")");
   ParticleCensus fromFile;
   fromFile.count = all.size();
   for (auto id : all.id) {
