@@ -152,7 +152,7 @@ class Simulation {
   std::string initialConditionFile_;  ///< builder: file: the file read, else empty
   double lastGoodTime_ = 0.0;
   long lastGoodStep_ = 0;
-  Particles lastGood_;  ///< the owned particles before the step in progress (written if it blows up)
+  Particles lastGood_;    ///< the owned particles before the step in progress (written if it blows up)
   RunWatchdog watchdog_;  ///< conservation, speed and domain checks at a cadence (src/analysis/Watchdog.cpp)
   /// The neighbour search failed on this rank (message): reported by every rank at the next checkFinite.
   std::string neighbourFailure_;
