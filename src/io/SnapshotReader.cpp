@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "SnapshotHdf5.hpp"
+#include "sph/io/CrashProbe.hpp"
 
 namespace sph {
 namespace {
@@ -290,6 +291,15 @@ SnapshotContents readSnapshot(MPI_Comm comm, const std::string& path, const std:
   ErrorSilencer silence;
   SnapshotContents out;
   std::string err;
+  // A file that crashes the HDF5 library itself (found by the fuzzer) is read first in a child
+  // process on one rank, and refused if the child dies.
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  if (rank == 0) {
+    const std::string crash = probeForCrash([&] { readFile(path, layout, strict); });
+    if (!crash.empty()) err = "snapshot '" + path + "': " + crash;
+  }
+  agree(comm, err);
   try {
     out = readFile(path, layout, strict);
   } catch (const std::exception& e) {

@@ -14,6 +14,7 @@
 #include <numeric>
 #include <sstream>
 
+#include "sph/io/CrashProbe.hpp"
 #include "sph/scenes/InitialConditions.hpp"
 
 namespace sph {
@@ -436,6 +437,9 @@ InitialParticles IcFileReader::build() {
 }  // namespace
 
 InitialParticles buildFromFile(const ParamNode& section, const SceneConfig& scene) {
+  // A file that crashes the HDF5 library itself is read first in a child process (CrashProbe.hpp).
+  const std::string crash = probeForCrash([&] { IcFileReader(section, scene).build(); });
+  if (!crash.empty()) section.fail("file", crash);
   return IcFileReader(section, scene).build();
 }
 
