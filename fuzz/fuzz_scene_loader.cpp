@@ -92,6 +92,7 @@ void loadScene(const std::string& text) {
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
   MPI_Init(argc, argv);  // one rank; the loader's errors are collective over MPI_COMM_WORLD
   std::atexit([] { MPI_Finalize(); });
+  setenv("SPH_NO_CRASH_PROBE", "1", 1);  // read initial-condition files here, not in a probe child
   return 0;
 }
 

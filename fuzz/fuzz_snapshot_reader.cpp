@@ -23,6 +23,9 @@ std::string inputPath;  ///< the file each input is written to (a RAM disk when 
 
 extern "C" int LLVMFuzzerInitialize(int* argc, char*** argv) {
   MPI_Init(argc, argv);  // one rank; the reader agrees on its errors over MPI_COMM_WORLD
+  // The reader's crash probe (a forked child, CrashProbe.hpp) would hide what the fuzzer is after:
+  // read in this process, so that a crash is the fuzzer's to see.
+  setenv("SPH_NO_CRASH_PROBE", "1", 1);
   std::atexit([] {
     std::remove(inputPath.c_str());
     MPI_Finalize();

@@ -7,11 +7,13 @@
 
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 
 namespace sph {
 
 std::string probeForCrash(const std::function<void()>& read) {
+  if (std::getenv("SPH_NO_CRASH_PROBE")) return "";  // the fuzz targets: a crash must stay visible
   const pid_t child = fork();
   if (child < 0) return "";  // no process to spare: read without the probe
   if (child == 0) {

@@ -12,7 +12,8 @@ namespace sph {
 /// Runs `read` in a forked child (which ends with _exit, never touching MPI or the parent's
 /// buffers). Returns "" when the child ended normally, whatever `read` found (errors are the
 /// caller's to report by reading again), else why it did not: "the read crashes (signal 11, ...)".
-/// Where fork is unavailable it returns "" without probing.
+/// Where fork is unavailable, or the environment sets SPH_NO_CRASH_PROBE (the fuzz targets, whose
+/// job is to see such crashes), it returns "" without probing.
 std::string probeForCrash(const std::function<void()>& read);
 
 }  // namespace sph
