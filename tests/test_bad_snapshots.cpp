@@ -133,4 +133,19 @@ TEST(BadSnapshotCorpus, EveryReproducerIsRefusedWithItsMessage) {
   EXPECT_EQ(files, expected.size()) << "expected.txt lists files that " << dir << " does not hold";
 }
 
+TEST(BadSnapshotCorpus, AFileThatCrashesTheHdf5LibraryIsRefused) {
+  // fuzz/hdf5_crashes: files that crash HDF5 1.10.8 itself (kept out of the fuzzer's seeds, which
+  // would stop at them); the reader's probe in a child process must refuse each with a message.
+  const std::string dir = std::string(SPH_SOURCE_DIR) + "/fuzz/hdf5_crashes";
+  std::size_t files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".h5") continue;
+    ++files;
+    const std::string err = readError(entry.path().string());
+    EXPECT_NE(err.find("the read crashes (signal"), std::string::npos)
+        << entry.path().filename() << ": " << (err.empty() ? "accepted" : err);
+  }
+  EXPECT_GE(files, 1u);
+}
+
 }  // namespace
