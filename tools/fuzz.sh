@@ -93,13 +93,18 @@ for target in $targets; do
   line="$target: ${execs:-?} executions in $elapsed s (${rate:-?} exec/s), coverage ${cov:-?}"
   # The innermost frame of the crash that is not libc's or the sanitizer's: in libhdf5, the crash is
   # HDF5's own on a corrupt file (fuzz/hdf5_crashes), reported but not failed on; elsewhere it is ours.
-  frame="$(grep -aE '^ +#[0-9]+ 0x' "$runlog" | grep -avE 'libc\.so|sysdeps|__interceptor_|__asan|__sanitizer|libFuzzer|fuzzer::' |
+  # The same for an out-of-memory stop: an allocation HDF5 makes as a corrupt size field says (the
+  # allocator's own frames skipped) is HDF5's; one made by this code is ours.
+  frame="$(grep -aE '^ +#[0-9]+ 0x' "$runlog" |
+    grep -avE 'libc\.so|sysdeps|__interceptor_|__asan|__sanitizer|libFuzzer|fuzzer::| in (malloc|calloc|realloc|operator new)' |
     head -1 || true)"
   if [ "$rc" -ne 0 ]; then
     found="$(grep -aoE "Test unit written to [^ ]+" "$runlog" | tail -1 | sed 's/Test unit written to //')"
     grep -aE 'ERROR: |SUMMARY: |==[0-9]+==|#[0-9]+ 0x' "$runlog" | head -30 || true
     if grep -aq 'ERROR: AddressSanitizer: SEGV' "$runlog" && grep -aq 'libhdf5' <<< "$frame"; then
       line="$line; a crash inside HDF5 itself (not this code; see README, Fuzzing): ${found:-see $runlog}"
+    elif grep -aq 'ERROR: libFuzzer: out-of-memory' "$runlog" && grep -aq 'libhdf5' <<< "$frame"; then
+      line="$line; out of memory inside HDF5 itself (it allocates what a corrupt size field says; see README, Fuzzing): ${found:-see $runlog}"
     else
       status=1
       line="$line; FOUND A CRASH, HANG OR OOM (exit $rc): ${found:-see $runlog}"
