@@ -7,7 +7,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <regex>
 
 #include "sph/Simulation.hpp"
 #include "sph/io/Snapshot.hpp"
@@ -71,8 +70,14 @@ std::string runScene(MPI_Comm comm, const std::string& file, const std::vector<s
 
 /// "particle id N" of a diagnosis (empty when there is none).
 std::string particleOf(const std::string& message) {
-  std::smatch m;
-  return std::regex_search(message, m, std::regex("particle id [0-9]+")) ? m.str() : "";
+  // (no std::regex: GCC 12's <regex> trips -Wmaybe-uninitialized under the sanitizer build)
+  const std::string key = "particle id ";
+  for (std::size_t at = message.find(key); at != std::string::npos; at = message.find(key, at + 1)) {
+    std::size_t end = at + key.size();
+    while (end < message.size() && message[end] >= '0' && message[end] <= '9') ++end;
+    if (end > at + key.size()) return message.substr(at, end - at);
+  }
+  return "";
 }
 
 /// Total energy sum m (v^2/2 + e) of a snapshot's fluid, computed here from the file.
