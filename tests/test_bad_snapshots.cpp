@@ -142,7 +142,8 @@ TEST(BadSnapshotCorpus, AFileThatCrashesTheHdf5LibraryIsRefused) {
     if (entry.path().extension() != ".h5") continue;
     ++files;
     const std::string err = readError(entry.path().string());
-    EXPECT_NE(err.find("the read crashes (signal"), std::string::npos)
+    // a signal in a plain build; under AddressSanitizer the child reports the SEGV and exits 1
+    EXPECT_NE(err.find("probe process"), std::string::npos)
         << entry.path().filename() << ": " << (err.empty() ? "accepted" : err);
   }
   EXPECT_GE(files, 1u);

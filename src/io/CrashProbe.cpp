@@ -34,7 +34,7 @@ std::string probeForCrash(const std::function<void()>& read) {
   }
   if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
     return "the read ends its probe process with status " + std::to_string(WEXITSTATUS(status)) +
-           ": the file is corrupt";
+           " (a crash, as a sanitizer reports it): the file is corrupt";
   return "";
 }
 
