@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "particle_message.hpp"
@@ -74,6 +75,65 @@ TEST_P(NeighbourSearch, CellListMatchesBruteForce) {
     }
     EXPECT_EQ(cells.selfW[i], brute.selfW[i]) << sphtest::particle(p.id[i], p.pos[i]);
   }
+}
+
+TEST_P(NeighbourSearch, RefinedCellsMatchBruteForce) {
+  // Smoothing lengths over a factor 10 (a blast's hot centre beside its cold surroundings): the grid is
+  // refined (cells of 1/4 to 1/8 of the largest reach), and the lists still hold exactly the pairs,
+  // W and G of the brute-force search, in the same order as on the particles stored the other way round.
+  const Case c = GetParam();
+  const KernelPair kernels{kernelFromName(c.density), kernelFromName(c.gradient)};
+  const std::size_t owned = c.dim == 1 ? 300 : (c.dim == 2 ? 600 : 900);
+  Particles p = randomParticles(c.dim, owned, owned / 3, 17u + static_cast<unsigned>(c.dim));
+  std::mt19937 rng(5u);
+  std::uniform_real_distribution<double> logH(std::log(0.02), std::log(0.2));
+  for (std::size_t i = 0; i < p.size(); ++i) p.h[i] = std::exp(logH(rng));
+  const auto [hMinIt, hMaxIt] = std::minmax_element(p.h.begin(), p.h.end());
+  CellGrid grid;
+  grid.origin = Vec3{-1.3, -1.3, -1.3};
+  grid.dimension = c.dim;
+  grid.cellSize = kernels.support() * *hMaxIt;
+  grid.refinement = cellRefinement(*hMinIt, *hMaxIt, c.dim);
+  EXPECT_GE(grid.refinement, 4);  // floor(hMax / hMin) ~ 9, capped at 4 in 3D: the refined loop runs
+  NeighbourList cells, brute;
+  buildNeighbourList(p, kernels, grid, cells);
+  buildNeighbourListBruteForce(p, kernels, c.dim, brute);
+  EXPECT_EQ(cells.pairCount(), brute.pairCount());
+  EXPECT_GT(brute.pairCount(), owned);
+  for (std::size_t i = 0; i < owned; ++i) {
+    const auto a = listOf(p, cells, i), b = listOf(p, brute, i);
+    ASSERT_EQ(a.size(), b.size()) << sphtest::particle(p.id[i], p.pos[i]);
+    for (std::size_t k = 0; k < a.size(); ++k) EXPECT_EQ(a[k], b[k]) << sphtest::particle(p.id[i], p.pos[i]);
+  }
+  // Stored the other way round: each particle's neighbours come in the same sequence of ids.
+  Particles r;
+  r.resize(p.size());
+  r.nOwned = owned;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t from = i < owned ? owned - 1 - i : p.size() - 1 - (i - owned);
+    r.id[i] = p.id[from];
+    r.pos[i] = p.pos[from];
+    r.h[i] = p.h[from];
+    r.mass[i] = 1.0;
+  }
+  NeighbourList reversed;
+  buildNeighbourList(r, kernels, grid, reversed);
+  for (std::size_t i = 0; i < owned; ++i) {
+    const std::size_t j = owned - 1 - i;
+    ASSERT_EQ(cells.offset[i + 1] - cells.offset[i], reversed.offset[j + 1] - reversed.offset[j]);
+    for (std::size_t k = 0; k < cells.offset[i + 1] - cells.offset[i]; ++k)
+      EXPECT_EQ(p.id[cells.index[cells.offset[i] + k]], r.id[reversed.index[reversed.offset[j] + k]])
+          << sphtest::particle(p.id[i], p.pos[i]) << ", neighbour " << k;
+  }
+}
+
+TEST(NeighbourSearch, RefinementOnlyForWidelyDifferentSmoothingLengths) {
+  EXPECT_EQ(cellRefinement(1.0, 1.0, 2), 1);
+  EXPECT_EQ(cellRefinement(1.0, 2.0, 2), 1);  // uniform-ish h keeps the one-cell stencil
+  EXPECT_EQ(cellRefinement(1.0, 3.5, 2), 3);
+  EXPECT_EQ(cellRefinement(1.0, 100.0, 1), 16);
+  EXPECT_EQ(cellRefinement(1.0, 100.0, 2), 8);
+  EXPECT_EQ(cellRefinement(1.0, 100.0, 3), 4);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllDimensions, NeighbourSearch,

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "sph/physics/HydroTerms.hpp"
@@ -254,11 +255,17 @@ void Simulation::buildNeighbours(bool rebuild) {
   }
   // Halo of other ranks' particles within one kernel support of the largest h (plus the skin).
   // The largest h comes with the last step's totals (h has not changed since), else its own reduction.
-  double hMax = stepTotals_.hMax;
+  // The smallest h sets the refinement of the cells (NeighbourList.hpp, cellRefinement).
+  double hMax = stepTotals_.hMax, hMin = -stepTotals_.hMinNegated;
   if (!hMaxKnown_) {
-    double hMaxLocal = 0.0;
-    for (std::size_t i = 0; i < fluid_.nOwned; ++i) hMaxLocal = std::max(hMaxLocal, fluid_.h[i]);
-    MPI_Allreduce(&hMaxLocal, &hMax, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    double local[2] = {0.0, -std::numeric_limits<double>::infinity()}, global[2];
+    for (std::size_t i = 0; i < fluid_.nOwned; ++i) {
+      local[0] = std::max(local[0], fluid_.h[i]);
+      local[1] = std::max(local[1], -fluid_.h[i]);
+    }
+    MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, comm_);
+    hMax = global[0];
+    hMin = -global[1];
   }
   hMaxKnown_ = false;
   const double reach = scene_.kernel.support() * hMax + skin;
@@ -277,6 +284,7 @@ void Simulation::buildNeighbours(bool rebuild) {
   grid.origin = scene_.domainMin;
   grid.cellSize = reach;
   grid.dimension = scene_.dimension;
+  grid.refinement = cellRefinement(hMin, hMax, scene_.dimension);
   // A search that fails on one rank (particles spread far beyond h) must not end that rank alone:
   // it leaves empty lists, the step goes on collectively, and the step's totals report it on every rank.
   try {

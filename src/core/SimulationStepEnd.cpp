@@ -77,7 +77,10 @@ void Simulation::finishStep(bool migrated) {
       local.census[2] += fluid_.id[i] * fluid_.id[i];  // wraps modulo 2^64, as ParticleExchange::census
     }
   }
-  for (std::size_t i = 0; i < fluid_.nOwned; ++i) local.hMax = std::max(local.hMax, fluid_.h[i]);
+  for (std::size_t i = 0; i < fluid_.nOwned; ++i) {
+    local.hMax = std::max(local.hMax, fluid_.h[i]);
+    local.hMinNegated = std::max(local.hMinNegated, -fluid_.h[i]);
+  }
   // A rebalancing check due at the end of this step (without a skin: with one it waits for a rebuild).
   workInTotals_ = scene_.decomposition.rebalanceEvery > 0 && ranks_ > 1 &&
                   step_ % scene_.decomposition.rebalanceEvery == 0 && !(scene_.neighbours.skin > 0.0);

@@ -184,18 +184,114 @@ void pairLoop(const Particles& p, const CellGrid& grid, const CellIndexing& cell
   out.offset[nOwned] = out.index.size();
 }
 
+/// The pair loop on refined cells (CellGrid::refinement > 1): for particle i, the cells within its
+/// largest possible reach support (h_i + hMax) / 2 + skin, skipping each (dy, dz) row and each cell
+/// that lies farther from x_i than support (h_i + h_max of the row or cell) / 2 + skin, the reach of
+/// the largest h in it; the cells are visited in the stencil's fixed order and each cell's
+/// particles by global id, so the lists' order depends on the global grid only (the same on every
+/// rank count). The pair test and the kernels are those of pairLoop.
+template <bool StoreW, bool SumDensity, class KD, class KG>
+void pairLoopRefined(const Particles& p, const CellGrid& grid, const CellIndexing& cells,
+                     const std::vector<std::size_t>& cellStart, const std::vector<std::uint32_t>& sorted, double skin,
+                     NeighbourList& out) {
+  const int dim = grid.dimension;
+  const double size = grid.cellSize;
+  constexpr double support = PairKernels<KD, KG>::support;
+  PairKernels<KD, KG> kernels(dim);
+  const std::size_t nOwned = p.nOwned;
+  startLists(nOwned, out);
+  std::vector<CellOrdered> packed(sorted.size());
+  std::vector<Candidate> scratch(64);
+  for (std::size_t s = 0; s < sorted.size(); ++s) packed[s] = {p.pos[sorted[s]], p.h[sorted[s]]};
+  // The largest h of each cell, of each (y, z) row of cells, and of all.
+  const std::size_t nc = cells.cellCount(), rows = static_cast<std::size_t>(cells.n[1] * cells.n[2]);
+  std::vector<double> cellH(nc, 0.0), rowH(rows, 0.0);
+  for (std::size_t c = 0; c < nc; ++c) {
+    for (std::size_t s = cellStart[c]; s < cellStart[c + 1]; ++s) cellH[c] = std::max(cellH[c], packed[s].h);
+    rowH[c / static_cast<std::size_t>(cells.n[0])] = std::max(rowH[c / static_cast<std::size_t>(cells.n[0])], cellH[c]);
+  }
+  const double hMax = rows ? *std::max_element(rowH.begin(), rowH.end()) : 0.0;
+  // Distance from coordinate x to the cell interval [origin + k size, origin + (k + 1) size), less a
+  // margin of 1e-9 of a cell for the rounding of cellOf's floor: a cell is skipped only when it is
+  // certainly out of reach.
+  auto gap = [size](double x, double origin, long k) {
+    const double centre = origin + (static_cast<double>(k) + 0.5) * size;
+    return std::max(0.0, std::fabs(x - centre) - 0.5 * size - 1e-9 * size);
+  };
+  for (std::size_t i = 0; i < nOwned; ++i) {
+    out.offset[i] = out.index.size();
+    const double wSelf = kernels.kd.W(0.0, p.h[i]);
+    if constexpr (!SumDensity) out.selfW[i] = wSelf;
+    const Vec3 xi = p.pos[i];
+    const double hi = p.h[i];
+    long ci[3];
+    cellOf(xi, grid, ci);
+    const double widest = support * 0.5 * (hi + hMax) + skin;
+    long lo[3], hi3[3];
+    for (int a = 0; a < 3; ++a) {
+      const long r = a < dim ? static_cast<long>(std::ceil(widest / size)) : 0;
+      lo[a] = std::max(ci[a] - r, cells.lo[a]);
+      hi3[a] = std::min(ci[a] + r, cells.lo[a] + cells.n[a] - 1);
+    }
+    std::size_t n = 0;
+    for (long z = lo[2]; z <= hi3[2]; ++z) {
+      const double gz = dim >= 3 ? gap(xi[2], grid.origin[2], z) : 0.0;
+      for (long y = lo[1]; y <= hi3[1]; ++y) {
+        const double gy = dim >= 2 ? gap(xi[1], grid.origin[1], y) : 0.0;
+        const double gyz2 = gy * gy + gz * gz;
+        const std::size_t row = static_cast<std::size_t>((z - cells.lo[2]) * cells.n[1] + (y - cells.lo[1]));
+        const double rowReach = support * 0.5 * (hi + rowH[row]) + skin;
+        if (rowH[row] <= 0.0 || gyz2 >= rowReach * rowReach) continue;
+        for (long x = lo[0]; x <= hi3[0]; ++x) {
+          const long c[3] = {x, y, z};
+          const std::size_t cell = cells.flat(c);
+          const double gx = gap(xi[0], grid.origin[0], x);
+          const double cellReach = support * 0.5 * (hi + cellH[cell]) + skin;
+          if (cellH[cell] <= 0.0 || gx * gx + gyz2 >= cellReach * cellReach) continue;
+          const std::size_t begin = cellStart[cell], end = cellStart[cell + 1];
+          if (scratch.size() < n + (end - begin)) scratch.resize(2 * (n + (end - begin)));
+          Candidate* out0 = scratch.data();
+          for (std::size_t s = begin; s < end; ++s) {
+            const std::uint32_t j = sorted[s];
+            const double r2 = norm2(xi - packed[s].x);
+            const double hij = pairSmoothingLength(hi, packed[s].h);
+            const double reachR = support * hij + skin;
+            out0[n] = {r2, hij, j};
+            n += static_cast<std::size_t>(!(r2 >= reachR * reachR) & (j != i));
+          }
+        }
+      }
+    }
+    double rho = SumDensity ? p.mass[i] * wSelf : 0.0;
+    for (std::size_t k = 0; k < n; ++k)
+      appendPair<StoreW, SumDensity>(p, kernels, scratch[k].r2, scratch[k].hij, scratch[k].j, out, rho);
+    if constexpr (SumDensity) out.densitySum[i] = rho;
+  }
+  out.offset[nOwned] = out.index.size();
+}
+
 }  // namespace
 
-void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& grid, NeighbourList& out,
+int cellRefinement(double hMin, double hMax, int dimension) {
+  if (!(hMin > 0.0) || !(hMax > 2.0 * hMin)) return 1;
+  const int cap = dimension == 1 ? 16 : (dimension == 2 ? 8 : 4);
+  return static_cast<int>(std::min<double>(cap, std::floor(hMax / hMin)));
+}
+
+void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& coarse, NeighbourList& out,
                         double skin) {
   const std::size_t n = p.size();
   if (n > std::numeric_limits<std::uint32_t>::max())
     throw std::runtime_error("too many particles on one rank for 32-bit neighbour indices");
-  if (!(grid.cellSize > 0)) throw std::runtime_error("cell size must be positive");
+  if (!(coarse.cellSize > 0)) throw std::runtime_error("cell size must be positive");
   const double hMax = p.h.empty() ? 0.0 : *std::max_element(p.h.begin(), p.h.end());
-  if (grid.cellSize < (kernels.support() * hMax + skin) * (1.0 - 1e-12))
-    throw std::runtime_error("cell size " + std::to_string(grid.cellSize) + " is below the kernel support " +
+  if (coarse.cellSize < (kernels.support() * hMax + skin) * (1.0 - 1e-12))
+    throw std::runtime_error("cell size " + std::to_string(coarse.cellSize) + " is below the kernel support " +
                              std::to_string(kernels.support() * hMax));
+  if (coarse.refinement < 1) throw std::runtime_error("cell refinement must be at least 1");
+  CellGrid grid = coarse;
+  grid.cellSize = coarse.cellSize / coarse.refinement;
+  const double finerCells = std::pow(static_cast<double>(coarse.refinement), coarse.dimension);
   // The extent of the particles (owned and halo) on the global grid.
   CellIndexing cells;
   long hiCell[3] = {0, 0, 0};
@@ -211,7 +307,7 @@ void buildNeighbourList(const Particles& p, const KernelPair& kernels, const Cel
     cells.n[a] = n ? hiCell[a] - cells.lo[a] + 1 : 1;
     totalCells *= static_cast<double>(cells.n[a]);
   }
-  if (totalCells > 64.0 * static_cast<double>(n) + 1e6)
+  if (totalCells > finerCells * (64.0 * static_cast<double>(n) + 1e6))
     throw std::runtime_error("particles spread over " + std::to_string(totalCells) + " cells for " + std::to_string(n) +
                              " particles: the smoothing length is far below the extent of the particles");
   // Counting sort into cells, then order each cell by global id.
@@ -238,8 +334,10 @@ void buildNeighbourList(const Particles& p, const KernelPair& kernels, const Cel
         using KD = decltype(kd);
         using KG = decltype(kg);
         withListContents(out, [&](auto storeW, auto sumDensity) {
-          pairLoop<decltype(storeW)::value, decltype(sumDensity)::value, KD, KG>(p, grid, cells, cellStart, sorted,
-                                                                                 skin, out);
+          constexpr bool StoreW = decltype(storeW)::value, SumDensity = decltype(sumDensity)::value;
+          if (grid.refinement > 1)
+            pairLoopRefined<StoreW, SumDensity, KD, KG>(p, grid, cells, cellStart, sorted, skin, out);
+          else pairLoop<StoreW, SumDensity, KD, KG>(p, grid, cells, cellStart, sorted, skin, out);
         });
       },
       kernels.density, kernels.gradient);

@@ -22,6 +22,7 @@ void combine(void* inRaw, void* inoutRaw, int* len, MPI_Datatype*) {
     }
     for (int f = 0; f < StepTotals::kFlags; ++f) b.flags[f] = std::max(a.flags[f], b.flags[f]);
     b.hMax = std::max(a.hMax, b.hMax);
+    b.hMinNegated = std::max(a.hMinNegated, b.hMinNegated);
     b.maxSpeed2 = std::max(a.maxSpeed2, b.maxSpeed2);
     b.maxDriftSpeed = std::max(a.maxDriftSpeed, b.maxDriftSpeed);
     b.maxAcceleration = std::max(a.maxAcceleration, b.maxAcceleration);

@@ -33,16 +33,28 @@ struct NeighbourList {
   std::size_t pairCount() const { return index.size(); }
 };
 
-/// The cell grid: cells of side `cellSize` anchored at `origin` (the same on every rank).
+/// The cell grid: cells of side `cellSize` anchored at `origin` (the same on every rank), cut into
+/// `refinement`^dimension finer cells when the smoothing lengths differ widely (cellRefinement): the
+/// cell size must cover the largest pair's reach, support max(h) + skin, and where one particle's h
+/// is several times the others' (a blast's hot, rarefied centre) cells of that size hold tens of
+/// times the neighbours of a typical particle; on the finer cells each particle scans only the cells
+/// that any particle in them can reach (the cell's largest h bounds it).
 struct CellGrid {
   Vec3 origin;
   double cellSize = 0.0;
   int dimension = 1;
+  int refinement = 1;  ///< 1: cells of cellSize, one cell each way; m > 1: cells of cellSize / m
 };
+
+/// The refinement of the cells for smoothing lengths between hMin and hMax (their global extremes, so
+/// every rank takes the same grid and the same list order): 1 while hMax <= 2 hMin (the one-cell
+/// stencil; uniform-h scenes keep it), else floor(hMax / hMin) up to 16, 8 and 4 in 1D, 2D and 3D.
+int cellRefinement(double hMin, double hMax, int dimension);
 
 /// Build the neighbour lists of the owned particles of `p` (owned + halo positions and h are read).
 /// Neighbours are all j != i with r_ij < support * h_ij + skin. The grid cell size must be at least
-/// support * max(h) + skin. Dispatches on the kernel pair once, then runs a kernel-specific loop.
+/// support * max(h) + skin (before its refinement). Dispatches on the kernel pair once, then runs a kernel-specific
+/// loop.
 void buildNeighbourList(const Particles& p, const KernelPair& kernels, const CellGrid& grid, NeighbourList& out,
                         double skin = 0.0);
 

@@ -1,9 +1,9 @@
 // StepReduction: the one collective that ends a step. Each rank's share of every global decision
 // the step and the run loop take after it (the step limit and the name of what sets it, the
 // failure flags, the particle census after a migration, the largest smoothing length for the next
-// halo, the time series' largest speed and kinetic energy, stop requests, rank 0's progress
-// decision, the watchdog's alarm) packed in one struct and combined by one MPI_Allreduce with a
-// user operation (MPI 4.0 standard, section 6.9.5, "User-Defined Reduction Operations").
+// halo and the smallest for the cell grid, the time series' largest speed and kinetic energy, stop requests, rank 0's
+// progress decision, the watchdog's alarm) packed in one struct and combined by one MPI_Allreduce with a user operation
+// (MPI 4.0 standard, section 6.9.5, "User-Defined Reduction Operations").
 #pragma once
 #include <mpi.h>
 
@@ -23,7 +23,8 @@ struct StepTotals {
   // Maxima.
   int flags[kFlags] = {0, 0, 0, 0, 0};
   double hMax = 0.0;
-  double maxSpeed2 = 0.0;  ///< largest squared fluid speed (timeseries.csv)
+  double hMinNegated = -std::numeric_limits<double>::infinity();  ///< -(smallest h), so that it too is a maximum
+  double maxSpeed2 = 0.0;                                         ///< largest squared fluid speed (timeseries.csv)
   /// The next drift of a moved particle is dt (v + corrections) + dt^2/2 a: the largest |v +
   /// corrections| and |a| bound it before the next step's dt is chosen (KickDriftKick::beginStep).
   double maxDriftSpeed = 0.0, maxAcceleration = 0.0;
