@@ -90,6 +90,13 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME python_sedov
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_sedov.py)
   set_tests_properties(python_sedov PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${SPH_PYTHON_ENV}")
+  # python_glass: sph.glass arrangements (2D/3D, periodic, reflective, tiled) have a uniform density as
+  # the solver measures it (below 0.5 % and 1/20 of a Poisson arrangement's), no close pairs, no
+  # lattice imprint, and are reproducible from their seed (runs build/sph).
+  add_test(NAME python_glass
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_glass.py $<TARGET_FILE:sph>)
+  set_tests_properties(python_glass PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "${SPH_PYTHON_ENV};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
   set_tests_properties(python_cavity_reference python_riemann python_kernel_density python_ic_file PROPERTIES
     SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${SPH_PYTHON_ENV}")
   set_tests_properties(python_kernel_density python_ic_file PROPERTIES

@@ -1,0 +1,34 @@
+# Sedov-Taylor blast in 2D of cases/sedov_2d.yaml (PySPH's set-up: gamma 5/3, rho0 = 1 kg/m^2, E = 1 J/m,
+# t_end = 0.1 s, exact R = 0.3649 m), its 10 816 particles on a glass instead of the 104 x 104 lattice
+# (README 'Glass initial arrangement'): the lattice's diagonals, along which particles stream through
+# the shock, are gone. The glass (python3 -m sph.glass: a jittered lattice relaxed by particle
+# shifting against mirror images of the walls, seed 1, 2000 steps) is made first:
+#   PYTHONPATH=python python3 -m sph.glass output/glass/sedov_2d_glass.hdf5 --min -0.5 -0.5 \
+#       --max 0.5 0.5 --spacing 0.009615384615384616 --iterations 2000
+#   build/sph cases/sedov_2d_glass.yaml && python3 -m sph.compare_sedov output/sedov_2d_glass
+# Everything else is cases/sedov_2d.yaml: reflective walls, the deposit within 0.03 m (cubic B-spline
+# weights), ambient pressure 1e-5 Pa m (e = p / ((gamma - 1) rho) = 1.5e-5 J/kg), the Sedov scheme.
+scene: sedov_2d_glass
+dimension: 2
+units: {length: m, mass: kg, time: s}
+domain: {min: [-0.5, -0.5], max: [0.5, 0.5], reflective: [true, true]}
+materials:
+  - name: gas
+    eos: {type: ideal_gas, gamma: 1.6666666666666667}
+initial_conditions:
+  builder: file
+  file: ../output/glass/sedov_2d_glass.hdf5   # relative to this file: the repository's output/
+  material: gas
+  internal_energy: 1.5e-5
+  energy_deposits:
+    - {center: [0.0, 0.0], radius: 0.03, energy: 1.0}
+kernel: wendland_c2
+smoothing_length: {mode: variable, eta: 1.5}
+physics:
+  summation_density: {}
+  equation_of_state: {}
+  pressure_gradient: {}
+  artificial_viscosity: {alpha: 1.0, beta: 2.0, eta2_factor: 0.01}
+  energy_equation: {form: lagrangian, energy_rate_limit: true, compatible: true}
+time: {mode: adaptive, courant: 0.3, end: 0.1, progress_every: 200}
+output: {directory: output/sedov_2d_glass, every_time: 0.05}
