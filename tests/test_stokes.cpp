@@ -22,7 +22,7 @@ const RunOptions kQuiet{"", false, true};
 /// rest, mu = 1 Pa s, and a blob of radius 0.25 m at (0.5, 0.6) m of rest density 1.5 kg/m^2 in fluid
 /// of 1 kg/m^2 under g = 1 m/s^2 (buoyancy).
 std::string stokesBox(int n, double tolerance, const std::string& advection = "euler",
-                      const std::string& wallPressure = "unknown") {
+                      const std::string& wallPressure = "unknown", const std::string& moreStokesKeys = "") {
   const double dx = 1.0 / n, w = 3 * dx;
   std::ostringstream s;
   s.precision(17);
@@ -47,7 +47,7 @@ std::string stokesBox(int n, double tolerance, const std::string& advection = "e
     << "kernel: wendland_c2\nsmoothing_length: {mode: constant, value: " << 1.2 * dx << "}\n"
     << "physics:\n  buoyancy: {g: [0.0, -1.0], ambient_density: 1.0, materials: [blob]}\n"
     << "time: {integrator: stokes, stokes: {tolerance: " << tolerance << ", advection: " << advection
-    << ", wall_pressure: " << wallPressure << "}, end: 1.0e3, progress_every: 100000}\n";
+    << ", wall_pressure: " << wallPressure << moreStokesKeys << "}, end: 1.0e3, progress_every: 100000}\n";
   return s.str();
 }
 
@@ -161,6 +161,71 @@ TEST(StokesSolve, CoarseBlobSpeedAgainstFiniteElements) {
   for (const Vec3& v : g.vel) vmax = std::max(vmax, norm(v));
   const double fe = 1.943023e-5 / 5.0e3;
   EXPECT_NEAR(vmax / fe, 1.0, 0.06);
+}
+
+// Mirrored wall velocities in the constraint (time.stokes.wall_velocity: mirrored, with extrapolated wall
+// pressures) on the same 20 x 20 blob against the same FE maximum: measured 1.063 of the FE's (L2 of the
+// field 0.183), against 1.219 (L2 0.317) with extrapolated wall pressures alone, the walls' constraint
+// rows then under-constraining the near-wall flow (README, 'Stokes regime'). The bound is the measured
+// error plus 1 % (7.3 %); without the extension the same check fails by 15 %.
+TEST(StokesSolve, CoarseBlobWithMirroredWallVelocityAgainstFiniteElements) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/blob_stokes_20.yaml");
+  t.applyOverride("time.stokes.tolerance=1e-5");
+  t.applyOverride("time.stokes.wall_pressure=extrapolated");
+  t.applyOverride("time.stokes.wall_box={min: [0.0, 0.0], max: [1.0e-3, 1.0e-3]}");
+  t.applyOverride("time.stokes.wall_velocity=mirrored");
+  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
+  const GatheredParticles g = sim.gather();
+  if (rank != 0) return;
+  double vmax = 0.0;
+  for (const Vec3& v : g.vel) vmax = std::max(vmax, norm(v));
+  const double fe = 1.943023e-5 / 5.0e3;
+  EXPECT_NEAR(vmax / fe, 1.0, 0.073);
+}
+
+// Mirrored wall velocities on 2 ranks and on 1 (two midpoint steps, as OneRankAgreesWithTwo): the
+// extension and its transpose cross the rank boundary through the halo.
+TEST(StokesSolve, MirroredWallVelocityOneRankAgreesWithTwo) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size < 2) GTEST_SKIP() << "needs 2 or more ranks";
+  const std::string text = stokesBox(12, 1e-11, "midpoint", "extrapolated",
+                                     ", wall_box: {min: [0.0, 0.0], max: [1.0, 1.0]}, wall_velocity: mirrored");
+  ParamTree t = ParamTree::fromString(text, "stokes_box.yaml");
+  Simulation parallel(MPI_COMM_WORLD, t, kQuiet);
+  parallel.step();
+  parallel.step();
+  const GatheredParticles par = parallel.gather();
+  if (rank != 0) return;
+  ParamTree ts = ParamTree::fromString(text, "stokes_box.yaml");
+  Simulation serial(MPI_COMM_SELF, ts, kQuiet);
+  serial.step();
+  serial.step();
+  const GatheredParticles ser = serial.gather();
+  ASSERT_EQ(par.id, ser.id);
+  double worstV = 0.0, vmax = 0.0;
+  for (std::size_t i = 0; i < ser.id.size(); ++i) vmax = std::max(vmax, norm(ser.vel[i]));
+  for (std::size_t i = 0; i < ser.id.size(); ++i) worstV = std::max(worstV, norm(par.vel[i] - ser.vel[i]) / vmax);
+  EXPECT_GT(vmax, 0.0);
+  EXPECT_LT(worstV, 1e-10);
+}
+
+// wall_velocity: mirrored without a wall box has no faces to mirror across: refused, naming the key.
+TEST(StokesSolve, MirroredWallVelocityNeedsAWallBox) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank != 0) return;
+  ParamTree t = ParamTree::fromString(stokesBox(12, 1e-6, "euler", "extrapolated", ", wall_velocity: mirrored"),
+                                      "stokes_box.yaml");
+  try {
+    Simulation sim(MPI_COMM_SELF, t, kQuiet);
+    FAIL() << "a mirrored wall velocity without time.stokes.wall_box was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("wall_velocity"), std::string::npos) << e.what();
+  }
 }
 
 namespace {

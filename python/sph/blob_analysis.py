@@ -6,7 +6,8 @@ Fits log10 v = a + b log10 mu by least squares (v = mean max fluid speed over th
 the standard error of the slope b, over: all runs; the low-Re runs (Re < 0.1, to compare with Stokes'
 exponent -1); and the low-Re runs whose end time covers 10 pressure-relaxation times mu/(rho c^2) (the slow
 overdamped pressure mode of a weakly compressible fluid decays at rate rho c^2/mu; before that the flow
-is not yet incompressible). Runs whose max speed exceeds 2.5 x the blob centroid speed are flagged noisy. Also the seed's straight line v = A (1/mu)^0.5 + B. Writes OUT/fit.yaml,
+is not yet incompressible; the Stokes integrator's rows are incompressible by construction). Runs whose max speed exceeds 2.5 x the blob centroid speed are flagged noisy.
+Both figures draw the finite-element Stokes solution v_max = FE_V_MU / mu (sph.blob_sweep.FE_V_MU) as the reference. Also the seed's straight line v = A (1/mu)^0.5 + B. Writes OUT/fit.yaml,
 OUT/figure_S7.png (v against (1/mu)^0.5, error bars = std over the phase) and OUT/figure_S7_loglog.png.
 """
 import csv
@@ -15,6 +16,8 @@ import os
 import sys
 
 import numpy as np
+
+from sph.blob_sweep import FE_V_MU
 
 RHO, C = 1000.0, 5.0       # kg/m^2 (2D), m/s: fluid rest density and the scene's sound speed (runs may override c)
 RE_LOW = 0.1
@@ -34,13 +37,14 @@ def load(out):
                 print(f"skipping mu = {r['mu_Pa_s']} Pa s: status {r['status']!r}")
                 continue
             mu = float(r["mu_Pa_s"])
-            c = float(r.get("sound_speed_m_s") or C)  # older sweep.csv files have no such column
+            stokes = r.get("integrator", "").startswith("stokes")
+            c = C if stokes else float(r.get("sound_speed_m_s") or C)  # older sweep.csv files have no such column
             rows.append(dict(mu=mu, v=v, sd=float(r["v_std_m_s"]), Re=float(r["Re"]), t_end=float(r["t_end_s"]),
                              vc=float(r["v_centroid_m_s"]),
                              rise=float(r["rise_last20_pct"]),
                              noisy=float(r["v_centroid_m_s"]) > 0 and v > NOISE_RATIO * float(r["v_centroid_m_s"]),
-                             c=c, implicit=r.get("viscosity_step", "explicit") == "implicit",
-                             relaxed=float(r["t_end_s"]) >= K_RELAX * mu / (RHO * c * c)))
+                             c=c, implicit=r.get("viscosity_step", "explicit") == "implicit", stokes=stokes,
+                             relaxed=stokes or float(r["t_end_s"]) >= K_RELAX * mu / (RHO * c * c)))
     rows.sort(key=lambda r: r["mu"])
     return rows
 
@@ -116,6 +120,7 @@ def figures(out, rows, fits, seed):
     ax.errorbar(x, v * 1e3, yerr=sd * 1e3, fmt="o", color="C0", ecolor="k", capsize=4, label="SPH (error bar: std over sinking phase)")
     xs = np.linspace(0.0, x.max() * 1.05, 200)
     # the fit in the axis' unit: v [mm/s] = A [mm/s (Pa s)^0.5] (1/mu)^0.5 + B [mm/s]
+    ax.plot(xs, FE_V_MU * xs ** 2 * 1e3, "k:", lw=1.2, label=f"FE Stokes solution, v = {FE_V_MU:.4g} Pa m / mu")
     ax.plot(xs, (seed["a"] + seed["b"] * xs) * 1e3, "C3-",
             label=f"best fit v = {seed['b'] * 1e3:.3g} mm/s (Pa s)$^{{0.5}}$ $(1/\\mu)^{{0.5}}$ "
                   f"{seed['a'] * 1e3:+.2g} mm/s  (R² = {seed['r2']:.3f})")
@@ -128,6 +133,7 @@ def figures(out, rows, fits, seed):
         ins.errorbar(x[small], v[small] * 1e3, yerr=sd[small] * 1e3, fmt="o", color="C0", ecolor="k", capsize=3)
         xz = np.linspace(0.0, x[small].max() * 1.1, 50)
         ins.plot(xz, (seed["a"] + seed["b"] * xz) * 1e3, "C3-")
+        ins.plot(xz, FE_V_MU * xz ** 2 * 1e3, "k:", lw=1.0)
         ins.set_xlim(-0.1 * x[small].max(), x[small].max() * 1.15)
         ins.set_ylim(-0.1 * v[small].max() * 1e3, 1.6 * v[small].max() * 1e3)
         top = 1.6 * v[small].max() * 1e3
@@ -151,8 +157,14 @@ def figures(out, rows, fits, seed):
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(6.8, 5.0))
-    relaxed = np.array([r["relaxed"] for r in rows])
-    ax.errorbar(mu[relaxed], v[relaxed], yerr=sd[relaxed], fmt="o", color="C0", capsize=3, label="SPH, pressure relaxed")
+    stokes = np.array([r["stokes"] for r in rows])
+    relaxed = np.array([r["relaxed"] for r in rows]) & ~stokes
+    if stokes.any():
+        ax.plot(mu[stokes], v[stokes], "D", color="C4", ms=7, label="SPH, Stokes integrator (t = 0 solve)")
+    if relaxed.any():
+        ax.errorbar(mu[relaxed], v[relaxed], yerr=sd[relaxed], fmt="o", color="C0", capsize=3,
+                    label="SPH, inertial integrator, pressure relaxed")
+    relaxed = relaxed | stokes
     if (~relaxed).any():
         ax.errorbar(mu[~relaxed], v[~relaxed], yerr=sd[~relaxed], fmt="s", mfc="none", color="C1", capsize=3,
                     label=r"SPH, $t_{end} < %g\,\mu/(\rho c^2)$ (pressure not relaxed)" % K_RELAX)
@@ -180,7 +192,7 @@ def figures(out, rows, fits, seed):
         ax.plot(ms, 10 ** (low["a"] + low["b"] * np.log10(ms)), "C2-", lw=1.2,
                 label=f"fit, Re < {RE_LOW:g}" + (" (all pressure-relaxed)" if same else "")
                       + f": slope {low['b']:.3f} ± {low['se_b']:.3f}")
-    ax.plot(ms, v0 * (ms / m0) ** -1.0, "C2:", lw=1.5, label="Stokes slope -1 (through the relaxed low-Re runs)")
+    ax.plot(ms, FE_V_MU / ms, "k--", lw=1.0, label=f"FE Stokes solution: v = {FE_V_MU:.4g} Pa m / mu")
     ax.plot(ms, v0 * (ms / m0) ** -0.5, "C3--", lw=1.2, label="seed slope -1/2")
     ax.set_xscale("log")
     ax.set_yscale("log")

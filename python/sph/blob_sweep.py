@@ -1,8 +1,17 @@
 """sph.blob_sweep: run the sinking-blob scene over a list of viscosities and tabulate terminal speed, Re, step limit and checks.
 
 usage: python3 -m sph.blob_sweep [--viscosities 1e-3 1e-2 1e-1 1 10 5e3] [--ranks 2] [--out output/blob_sweep]
+                                 [--stokes-from MU] [--reuse-inertial SWEEP.md]
        python3 -m sph.blob_sweep --collect-only --out OUT   (tables from runs already in OUT/mu_<value>/)
        python3 -m sph.blob_sweep --plan MU                  (prints: label t_end every_time; for the Slurm script)
+
+The integrator per regime: from --stokes-from (default 0.1 Pa s, Re ~ 3e-4 and below) the run is the
+Stokes integrator's t = 0 solve of the same set-up (cases/blob_stokes.yaml at viscosity mu, tolerance
+1e-5, one step): inertia-free, so its speed is the terminal speed of the Stokes limit and scales as
+1/mu exactly. Below it the inertial (weakly compressible, kick-drift-kick) scene below. Every row's
+v mu is compared with the finite-element Stokes solution's v_max mu = FE_V_MU (sph.stokes_reference,
+Taylor-Hood, converged to 0.05 %). --reuse-inertial SWEEP.md takes the inertial rows of an earlier
+sweep's table (docs/results/blob_sweep.md) instead of rerunning them (marked "reused" in the table).
 
 Each run goes to OUT/mu_<label>/ (label = f"{mu:g}"), all three materials get viscosity mu, and
 t_end = min(0.05 s, 20 max(R^2 rho/mu, mu/(rho c^2))), capped at 6e4 steps (see t_end_for); from 10 Pa s on
@@ -19,6 +28,7 @@ import argparse
 import csv
 import math
 import os
+import resource
 import subprocess
 import time
 from collections import Counter
@@ -47,8 +57,12 @@ C_IMPLICIT = 500.0    # m/s: sound speed of an implicit run whose relaxation at 
 K_IMPLICIT = 25.0     # implicit runs: t_end = K tau (the slowest pressure mode relaxes with an e-folding ~2.5 tau)
 MAX_STEPS = 6.0e4     # cost cap: viscous-limited steps; 6-9 ms/step on the 2 shared cores -> under ~10 min
 SCENE = "cases/blob_sinking.yaml"
+STOKES_SCENE = "cases/blob_stokes.yaml"
+STOKES_FROM = 0.1     # Pa s: from here on the Stokes integrator (Re = rho v R / mu ~ 3e-4 at 0.1 Pa s)
+STOKES_TOLERANCE = 1e-5
+FE_V_MU = 1.990e-5    # Pa m: v_max mu of the FE Stokes solution (python3 -m sph.stokes_reference; README)
 SPH = "build/sph"
-COLUMNS = ["mu_Pa_s", "status", "viscosity_step", "sound_speed_m_s", "t_end_s", "steps", "wall_s", "v_max_overall_m_s", "v_mean_m_s", "v_std_m_s",
+COLUMNS = ["mu_Pa_s", "status", "integrator", "v_mu_Pa_m", "v_over_fe", "cpu_s", "viscosity_step", "sound_speed_m_s", "t_end_s", "steps", "wall_s", "v_max_overall_m_s", "v_mean_m_s", "v_std_m_s",
            "v_plateau_m_s", "settled", "rise_last20_pct", "t90_s", "t_phase_end_s", "phase_end", "v_centroid_m_s",
            "centroid_drop_m", "Re", "limit", "limit_frac", "dt_typical_s", "mass_first_kg", "mass_last_kg",
            "mass_exact", "outside_per_snapshot", "snapshots"]
@@ -113,6 +127,69 @@ def sph_command(mu, t_end, outdir, launcher, scene=SCENE, sph=SPH, extra=()):
     for s in list(sets) + list(extra):
         cmd += ["--set", s]
     return cmd
+
+
+def stokes_command(mu, outdir, launcher, sph=SPH):
+    """The Stokes integrator's t = 0 solve (and one Euler step) of the blob at viscosity mu. The step ends
+    at t = mu x 2e-4 s/(Pa s) (1 s at 5e3 Pa s), so the particles move the same 1e-9 m at every mu."""
+    sets = [f"materials.{i}.viscosity={yaml_num(mu)}" for i in range(3)]
+    sets += ["time.max_steps=1", f"time.end={yaml_num(mu * 2.0e-4)}", f"time.stokes.tolerance={yaml_num(STOKES_TOLERANCE)}",
+             "time.stokes.advection=euler"]
+    cmd = list(launcher) + [sph, STOKES_SCENE, "--output", outdir, "--quiet"]
+    for s in sets:
+        cmd += ["--set", s]
+    return cmd
+
+
+def analyse_stokes_run(rundir, mu):
+    """The row of a Stokes-integrator run: the t = 0 max fluid speed (the first snapshot) against the FE's."""
+    s = read_snapshot(snapshot_paths(rundir)[0])
+    speed = np.sqrt((s.vel[:, :2] ** 2).sum(axis=1))
+    blob = s.material == 1
+    v = float(speed.max())
+    vc = float(-np.average(s.vel[blob, 1], weights=s.mass[blob]))  # the blob's mean sinking speed
+    x, y = s.pos[:, 0], s.pos[:, 1]
+    outside = int(np.count_nonzero((x < 0.0) | (x > L) | (y < 0.0) | (y > L)))
+    return {"mu_Pa_s": mu, "integrator": "stokes (t = 0)", "viscosity_step": "stokes", "t_end_s": s.time,
+            "v_max_overall_m_s": v, "v_mean_m_s": v, "v_std_m_s": 0.0, "v_plateau_m_s": v, "settled": "yes",
+            "rise_last20_pct": float("nan"), "t90_s": 0.0, "t_phase_end_s": 0.0, "phase_end": "t = 0 solve",
+            "v_centroid_m_s": vc, "centroid_drop_m": 0.0, "Re": RHO_FLUID * v * R / mu, "limit": "stokes flow speed",
+            "limit_frac": 1.0, "dt_typical_s": float("nan"), "mass_first_kg": math.fsum(s.mass),
+            "mass_last_kg": math.fsum(s.mass), "mass_exact": "yes", "outside_per_snapshot": str(outside),
+            "snapshots": 1, "steps": 0, "sound_speed_m_s": float("nan")}
+
+
+def reused_rows(md_path, below):
+    """The inertial rows (mu < below) of an earlier sweep.md table, as rows of this sweep (status "reused")."""
+    rows = []
+    head = None
+    for line in open(md_path):
+        if not line.startswith("|") or line.startswith("|---"):
+            continue
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if head is None:
+            head = cells
+            continue
+        r = dict(zip(head, cells))
+        mu = float(r["mu [Pa s]"])
+        if mu >= below or r["status"] != "ok":
+            continue
+        phase = r["sinking phase [s]"].split(" ")
+        limit = r["step limit (share)"].split(" (")
+        rows.append({"mu_Pa_s": mu, "status": "ok", "integrator": "inertial, reused from " + os.path.basename(md_path),
+                     "viscosity_step": r["viscosity"], "sound_speed_m_s": float(r["c [m/s]"]),
+                     "t_end_s": float(r["t_end [s]"]), "steps": int(r["steps"]), "wall_s": float(r["wall [s]"]),
+                     "v_mean_m_s": float(r["v mean [m/s]"]), "v_std_m_s": float(r["v std [m/s]"]),
+                     "settled": r["settled"], "rise_last20_pct": float(r["rise last 20% [%]"]),
+                     "t90_s": float(phase[0]), "t_phase_end_s": float(phase[2]),
+                     "phase_end": r["sinking phase [s]"].split("(", 1)[1].rstrip(")"),
+                     "v_centroid_m_s": float(r["v centroid [m/s]"]), "Re": float(r["Re"]),
+                     "limit": limit[0], "limit_frac": float(limit[1].split(" ")[0]) / 100.0,
+                     "dt_typical_s": float(r["dt [s]"]), "outside_per_snapshot": r["outside [0,L]^2 per snapshot"],
+                     "mass_first_kg": float(r["mass first = last [kg]"].split(" = ")[0]),
+                     "mass_last_kg": float(r["mass first = last [kg]"].split(" = ")[1].split(":")[0]),
+                     "mass_exact": r["mass first = last [kg]"].rsplit(" ", 1)[1]})
+    return rows
 
 
 def read_timeseries(path):
@@ -213,13 +290,30 @@ def collect(out, mus):
         status_file = os.path.join(rundir, "status.txt")
         status = open(status_file).read().strip() if os.path.exists(status_file) else "rc=?"
         try:
-            row = analyse_run(rundir, mu)
+            log = os.path.join(rundir, "run.log")
+            command = open(log).readline() if os.path.exists(log) else ""
+            if STOKES_SCENE in command:
+                row = analyse_stokes_run(rundir, mu)
+            else:
+                row = analyse_run(rundir, mu)
+                row["integrator"] = "inertial"
+            cpu = os.path.join(rundir, "cpu_s.txt")
+            row["cpu_s"] = float(open(cpu).read()) if os.path.exists(cpu) else float("nan")
             if not os.path.exists(os.path.join(rundir, "errors.yaml")):
                 status += " (no errors.yaml: run did not finish)"
             row["status"] = "ok" if status == "rc=0" else status
         except Exception as exc:  # a failed or missing run is recorded, not fatal
             row = {"mu_Pa_s": mu, "status": f"{status}; not analysed: {exc}"}
         rows.append(row)
+    return rows
+
+
+def add_reference(rows):
+    """v mu and its ratio to the FE Stokes solution's v_max mu, per row."""
+    for r in rows:
+        if isinstance(r.get("v_mean_m_s"), float):
+            r["v_mu_Pa_m"] = r["v_mean_m_s"] * r["mu_Pa_s"]
+            r["v_over_fe"] = r["v_mu_Pa_m"] / FE_V_MU
     return rows
 
 
@@ -235,7 +329,9 @@ def write_tables(out, rows):
         w.writerow(COLUMNS)
         for r in rows:
             w.writerow([fmt(r.get(c), ".10g") for c in COLUMNS])
-    head = [("mu [Pa s]", "mu_Pa_s", ".3g"), ("status", "status", ""), ("viscosity", "viscosity_step", ""),
+    head = [("mu [Pa s]", "mu_Pa_s", ".3g"), ("status", "status", ""), ("integrator", "integrator", ""),
+            ("v mu [Pa m]", "v_mu_Pa_m", ".4g"), ("v / FE Stokes", "v_over_fe", ".4f"), ("CPU [s]", "cpu_s", ".1f"),
+            ("viscosity", "viscosity_step", ""),
             ("c [m/s]", "sound_speed_m_s", ".3g"), ("t_end [s]", "t_end_s", ".3g"),
             ("steps", "steps", ""), ("wall [s]", "wall_s", ".1f"), ("v mean [m/s]", "v_mean_m_s", ".4g"),
             ("v std [m/s]", "v_std_m_s", ".2g"), ("settled", "settled", ""),
@@ -249,7 +345,10 @@ def write_tables(out, rows):
              "of v over the last 10 % of the window), else from the first time v reaches 90 % of it (settled: NO), "
              "to the end of the run or to the blob centroid 2 R above the floor; rise = mean v over the last "
              "20 % of the window against the 20 % before it; Re = rho_fluid v R / mu with rho_fluid = 1000 kg/m^2, R = 1.5e-4 m; "
-             "v centroid = the blob centroid's sinking speed between the phase's first and last snapshots.", "",
+             "v centroid = the blob centroid's sinking speed between the phase's first and last snapshots. "
+             "Stokes rows: v = the max fluid speed of the t = 0 solve, v centroid = the blob's mean sinking speed "
+             f"there. v / FE Stokes = v mu / {FE_V_MU:.4g} Pa m (the finite-element Stokes solution's v_max mu, "
+             "sph.stokes_reference). CPU = user + system seconds of the run's processes (all ranks).", "",
              "| " + " | ".join(h for h, _, _ in head) + " |", "|" + "---|" * len(head)]
     for r in rows:
         cells = []
@@ -270,20 +369,28 @@ def write_tables(out, rows):
     print("\n".join(lines))
 
 
-def run_one(mu, out, ranks, mpirun):
+def run_one(mu, out, ranks, mpirun, stokes=False):
     rundir = os.path.join(out, "mu_" + label(mu))
     os.makedirs(rundir, exist_ok=True)
-    t_end = t_end_for(mu)
     launcher = mpirun.split() + ["-np", str(ranks)]
-    cmd = sph_command(mu, t_end, rundir, launcher, extra=extra_settings(mu))
-    print(f"[{time.strftime('%H:%M:%S')}] mu = {mu:g} Pa s: t_end = {t_end:.4g} s -> {rundir}", flush=True)
+    if stokes:
+        cmd = stokes_command(mu, rundir, launcher)
+        print(f"[{time.strftime('%H:%M:%S')}] mu = {mu:g} Pa s: Stokes t = 0 solve -> {rundir}", flush=True)
+    else:
+        t_end = t_end_for(mu)
+        cmd = sph_command(mu, t_end, rundir, launcher, extra=extra_settings(mu))
+        print(f"[{time.strftime('%H:%M:%S')}] mu = {mu:g} Pa s: t_end = {t_end:.4g} s -> {rundir}", flush=True)
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     start = time.time()
+    used = resource.getrusage(resource.RUSAGE_CHILDREN)
     with open(os.path.join(rundir, "run.log"), "w") as log:
         st = os.stat(SPH)
         log.write(" ".join(cmd) + f"\n# {SPH}: {st.st_size} bytes, modified {time.ctime(st.st_mtime)}\n")
         log.flush()
         rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
+    done = resource.getrusage(resource.RUSAGE_CHILDREN)
+    with open(os.path.join(rundir, "cpu_s.txt"), "w") as f:
+        f.write("%.2f\n" % (done.ru_utime + done.ru_stime - used.ru_utime - used.ru_stime))
     with open(os.path.join(rundir, "status.txt"), "w") as f:
         f.write(f"rc={rc}\n")
     tail = open(os.path.join(rundir, "run.log")).read().strip().splitlines()[-2:]
@@ -297,6 +404,10 @@ def main():
     ap.add_argument("--out", default="output/blob_sweep")
     ap.add_argument("--mpirun", default="mpirun --oversubscribe", help="launcher before -np N")
     ap.add_argument("--collect-only", action="store_true", help="only build sweep.csv/sweep.md from OUT")
+    ap.add_argument("--stokes-from", type=float, default=STOKES_FROM,
+                    help="Pa s: from this viscosity on, the Stokes integrator's t = 0 solve (default %(default)g)")
+    ap.add_argument("--reuse-inertial", metavar="SWEEP_MD",
+                    help="take the inertial rows (mu < --stokes-from) from this earlier sweep.md instead of running")
     ap.add_argument("--plan", type=float, metavar="MU",
                     help="print 'label t_end every_time [key=value ...]' (the extra overrides) for MU and exit")
     args = ap.parse_args()
@@ -305,9 +416,12 @@ def main():
         print(label(args.plan), yaml_num(t), yaml_num(t / 5.0), *extra_settings(args.plan))
         return
     os.makedirs(args.out, exist_ok=True)
+    reused = reused_rows(args.reuse_inertial, args.stokes_from) if args.reuse_inertial else []
+    reused_mus = {label(r["mu_Pa_s"]) for r in reused}
     if not args.collect_only:
         for mu in args.viscosities:
-            run_one(mu, args.out, args.ranks, args.mpirun)
+            if label(mu) not in reused_mus:
+                run_one(mu, args.out, args.ranks, args.mpirun, stokes=mu >= args.stokes_from)
     # tabulate the requested viscosities and any other run already in OUT (a partial rerun keeps the rest)
     found = []
     for name in os.listdir(args.out):
@@ -315,8 +429,9 @@ def main():
             found.append(float(name[3:])) if name.startswith("mu_") and os.path.isdir(os.path.join(args.out, name)) else None
         except ValueError:
             pass
-    mus = sorted({label(m): m for m in list(args.viscosities) + found}.values())
-    write_tables(args.out, collect(args.out, mus))
+    mus = sorted({label(m): m for m in list(args.viscosities) + found if label(m) not in reused_mus}.values())
+    rows = sorted(collect(args.out, mus) + reused, key=lambda r: r["mu_Pa_s"])
+    write_tables(args.out, add_reference(rows))
 
 
 if __name__ == "__main__":

@@ -19,8 +19,11 @@ particle's own velocity is taken instead (interpolation would smooth it). Printe
 for sph.trade's error: {command, file, key}.
 --track: per snapshot the blob's centroid (m), its centroid height in units of R above the floor,
 its area as the area of the grid cells (spacing / 4) where the kernel colour function of the blob
-is >= 1/2 (relative to the first snapshot), the total mass, and whether every fluid particle lies
-inside the box [0, L]^2.
+is >= 1/2 (relative to the first snapshot), a second area measure, the summed areas of the blob
+particles' Voronoi cells (generators: every fluid and wall particle, so each fluid cell is bounded;
+relative to the first snapshot), the total mass, and whether every fluid particle lies inside the box
+[0, L]^2. The colour-function area depends on the kernel and on how the particles lie along the blob's
+edge; the Voronoi area is the space the blob's particles themselves take up.
 """
 import argparse
 import glob
@@ -100,19 +103,36 @@ def blob_area(fluid, blob_material, spacing, h, box):
     return float((colour >= 0.5).sum() * step * step)
 
 
+def voronoi_area(fluid, wall, blob_material):
+    """Summed area (m^2) of the blob particles' Voronoi cells among all fluid and wall particles."""
+    from scipy.spatial import ConvexHull, Voronoi
+
+    points = fluid.pos[:, :2] if wall is None else np.vstack([fluid.pos[:, :2], wall.pos[:, :2]])
+    vor = Voronoi(points)
+    area = 0.0
+    for i in np.nonzero(fluid.material == blob_material)[0]:
+        region = vor.regions[vor.point_region[i]]
+        if -1 in region or len(region) < 3:
+            raise ValueError("a blob particle's Voronoi cell is unbounded (no wall particles around the fluid?)")
+        area += ConvexHull(vor.vertices[region]).volume  # a 2D hull's "volume" is its area
+    return area
+
+
 def track(directory, radius, floor, box, blob_material):
     rows = []
-    first_area = None
+    first_area = first_voronoi = None
     for path in snapshot_paths(directory):
-        fluid = read_snapshot(path)
+        fluid, wall = _particles(path)
         blob = fluid.material == blob_material
         centroid = (fluid.mass[blob, None] * fluid.pos[blob, :2]).sum(axis=0) / fluid.mass[blob].sum()
         spacing = float(np.sqrt(fluid.mass[~blob][0] / fluid.rho[~blob][0]))
         area = blob_area(fluid, blob_material, spacing, float(fluid.h[0]), box)
         first_area = first_area or area
+        voronoi = voronoi_area(fluid, wall, blob_material)
+        first_voronoi = first_voronoi or voronoi
         inside = bool(np.all((fluid.pos[:, :2] >= 0.0) & (fluid.pos[:, :2] <= box)))
         rows.append((fluid.time, centroid[0], centroid[1], (centroid[1] - floor) / radius, area / first_area,
-                     fluid.mass.sum(), inside, np.sqrt((fluid.vel ** 2).sum(axis=1)).max()))
+                     voronoi / first_voronoi, fluid.mass.sum(), inside, np.sqrt((fluid.vel ** 2).sum(axis=1)).max()))
     return rows
 
 
@@ -129,9 +149,10 @@ def main(argv=None):
     ap.add_argument("--blob-material", type=int, default=1, help="material id of the blob (default 1)")
     args = ap.parse_args(argv)
     if args.track:
-        print("time_s centroid_x_m centroid_y_m height_over_R area_ratio mass_kg inside_box max_speed_m_per_s")
+        print("time_s centroid_x_m centroid_y_m height_over_R area_ratio voronoi_area_ratio mass_kg inside_box "
+              "max_speed_m_per_s")
         for row in track(args.track, args.radius, args.floor, args.box, args.blob_material):
-            print("%.6g %.6e %.6e %.4f %.5f %.12e %s %.4e" % row)
+            print("%.6g %.6e %.6e %.4f %.5f %.5f %.12e %s %.4e" % row)
         return 0
     if not args.snapshot or not args.reference:
         ap.error("give SNAPSHOT and --reference (or --track DIR)")

@@ -69,6 +69,14 @@ std::unique_ptr<StokesFlow> makeStokesFlow(const ParamNode& root, const SceneCon
   }
   settings.extrapolateWallPressure =
       stokes.choice("wall_pressure", "unknown", {"unknown", "extrapolated"}) == "extrapolated";
+  settings.mirroredWallVelocity =
+      stokes.choice("wall_velocity", "prescribed", {"prescribed", "mirrored"}) == "mirrored";
+  if (settings.mirroredWallVelocity && !settings.wallBox)
+    stokes.fail("wall_velocity",
+                "mirrored needs time.stokes.wall_box (the box whose faces the wall velocities are mirrored across)");
+  // with mirrored wall velocities the box gives the faces to mirror across; the viscous block keeps the
+  // wall particles' own velocities (the wall-distance extrapolation with it: L2 5.2 % against 5.1 %, README)
+  settings.wallDistanceViscosity = settings.wallBox && !settings.mirroredWallVelocity;
   settings.viscosityMean =
       viscosityMeanNamed(stokes.choice("viscosity_mean", "arithmetic", {"arithmetic", "harmonic"}));
   const bool midpoint = stokes.choice("advection", "midpoint", {"midpoint", "euler"}) == "midpoint";

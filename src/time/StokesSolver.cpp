@@ -25,6 +25,7 @@ struct StokesOperators {
 
   bool isFluid(std::size_t j) const { return !p.isBoundary[j]; }
   bool extrapolated;  ///< wall pressures extrapolated from the fluid (else unknowns of their own)
+  bool mirrored;      ///< wall velocities in the constraint extended from the fluid's (else prescribed)
   bool hasPressure(std::size_t j) const { return work.hasPressure[j] > 0.5; }
   /// A pressure unknown: a fluid particle, or (wall pressure as unknowns) a wall particle with a fluid neighbour.
   bool isUnknown(std::size_t j) const { return extrapolated ? isFluid(j) : hasPressure(j); }
@@ -45,6 +46,30 @@ struct StokesOperators {
     ctx.refreshHalo(q, 1);
   }
 
+  /// With mirrored wall velocities: ext = v on the fluid particles and, on the wall particles, the
+  /// divergence-free extension of the fluid's velocity across the nearest wall face(s),
+  /// ext_w = S_w (sum_f W_wf v_f / sum_f W_wf) (the Shepard mean at the wall particle, Adami, Hu & Adams
+  /// 2012, J. Comput. Phys. 231:7057, eq. 22, with the sign S_w of each component: the reflection of a
+  /// divergence-free field across a face keeps its normal component and reverses its tangential ones,
+  /// so component a changes sign once per face the particle lies beyond other than a's own). v: 3 per
+  /// particle, halo valid; ext gets its halo refreshed.
+  void extendToWalls(PhysicsContext& ctx, const std::vector<double>& v, std::vector<double>& ext) const {
+    const std::size_t all = p.size();
+    for (std::size_t j = 0; j < all; ++j)
+      for (std::size_t a = 0; a < 3; ++a) ext[3 * j + a] = isFluid(j) ? v[3 * j + a] : 0.0;
+    for (std::size_t i = 0; i < owned; ++i) {
+      if (isFluid(i) || work.shepard[i] == 0.0) continue;
+      double sum[3] = {0.0, 0.0, 0.0};
+      for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+        const std::size_t j = nl.index[k];
+        if (!isFluid(j)) continue;
+        for (std::size_t a = 0; a < 3; ++a) sum[a] += nl.W[k] * v[3 * j + a];
+      }
+      for (std::size_t a = 0; a < 3; ++a) ext[3 * i + a] = work.wallSign[3 * i + a] * work.shepard[i] * sum[a];
+    }
+    ctx.refreshHalo(ext, 3);
+  }
+
   /// out_i = (K v)_i for the owned fluid particles, v over fluid particles only (wall entries ignored).
   void viscous(const std::vector<double>& v, std::vector<double>& out) const {
     for (std::size_t i = 0; i < owned; ++i) {
@@ -61,16 +86,45 @@ struct StokesOperators {
     }
   }
 
-  /// out_i = (B^T q)_i = sum_j V_i V_j (q_i + q_j) grad_i W_ij for the owned fluid particles.
-  void gradient(const std::vector<double>& q, std::vector<double>& out) const {
-    for (std::size_t i = 0; i < owned; ++i) {
+  /// out_i = (B^T q)_i = sum_j V_i V_j (q_i + q_j) grad_i W_ij for the owned fluid particles. With
+  /// mirrored wall velocities B is B_f + B_w E (E the extension of extendToWalls), so its transpose adds
+  /// E^T B_w^T q: the same gradient taken at each wall particle w, times S_w / sum_f W_wf, spread onto
+  /// the fluid particles f by W_wf.
+  void gradient(PhysicsContext& ctx, const std::vector<double>& q, std::vector<double>& out) const {
+    auto gradientAt = [&](std::size_t i) {
       Vec3 g{};
-      if (isFluid(i))
-        forEachNeighbour(p, nl, i, [&](const PairView& pair) {
-          if (!hasPressure(pair.j)) return;
-          g += (work.volume[i] * work.volume[pair.j] * (q[i] + q[pair.j]) * pair.G) * pair.xij;
-        });
+      forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+        if (!hasPressure(pair.j)) return;
+        g += (work.volume[i] * work.volume[pair.j] * (q[i] + q[pair.j]) * pair.G) * pair.xij;
+      });
+      return g;
+    };
+    for (std::size_t i = 0; i < owned; ++i) {
+      const Vec3 g = isFluid(i) ? gradientAt(i) : Vec3{};
       for (int a = 0; a < 3; ++a) out[3 * i + static_cast<std::size_t>(a)] = g[a];
+    }
+    if (!mirrored) return;
+    std::vector<double>& wall = work.wallGradient;
+    std::fill(wall.begin(), wall.end(), 0.0);
+    // column w of B: its own row (w carries a pressure: it has a fluid neighbour) counts every neighbour,
+    // the neighbours' rows only where they carry a pressure
+    for (std::size_t i = 0; i < owned; ++i) {
+      if (isFluid(i) || work.shepard[i] == 0.0) continue;
+      Vec3 g{};
+      forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+        const double qj = hasPressure(pair.j) ? q[pair.j] : 0.0;
+        g += (work.volume[i] * work.volume[pair.j] * (q[i] + qj) * pair.G) * pair.xij;
+      });
+      for (std::size_t a = 0; a < 3; ++a) wall[3 * i + a] = work.wallSign[3 * i + a] * work.shepard[i] * g[a];
+    }
+    ctx.refreshHalo(wall, 3);
+    for (std::size_t i = 0; i < owned; ++i) {
+      if (!isFluid(i)) continue;
+      for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+        const std::size_t j = nl.index[k];
+        if (isFluid(j)) continue;
+        for (std::size_t a = 0; a < 3; ++a) out[3 * i + a] += nl.W[k] * wall[3 * j + a];
+      }
     }
   }
 
@@ -88,11 +142,19 @@ struct StokesOperators {
 
   /// out_i = (B v)_i = V_i sum_j V_j (v_i - v_j) . grad_i W_ij for the owned particles with a pressure;
   /// v over every particle (3 values each); `fluidOnly`: wall entries count as 0 (the unknowns' part),
-  /// otherwise only the wall entries count (the Dirichlet part).
+  /// otherwise only the wall entries count (the Dirichlet part). With mirrored wall velocities the wall
+  /// entries of the unknowns' part are the extension of the fluid's (extendToWalls), and the Dirichlet
+  /// part keeps (1 - S_w) v_w of the prescribed ones (v_w = (1 - S_w) v_wall + S_w (Shepard mean), so a
+  /// tangentially moving wall gets 2 v_wall - v~_f, Adami et al. 2012, eq. 23).
   void divergence(PhysicsContext& ctx, const std::vector<double>& v, bool fluidOnly, std::vector<double>& out) const {
+    if (mirrored && fluidOnly) extendToWalls(ctx, v, work.extended);
     auto value = [&](std::size_t j) {
+      if (mirrored && fluidOnly) return Vec3{work.extended[3 * j], work.extended[3 * j + 1], work.extended[3 * j + 2]};
       if (isFluid(j) != fluidOnly) return Vec3{};
-      return Vec3{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+      Vec3 vj{v[3 * j], v[3 * j + 1], v[3 * j + 2]};
+      if (mirrored)
+        for (std::size_t a = 0; a < 3; ++a) vj[static_cast<int>(a)] *= 1.0 - work.wallSign[3 * j + a];
+      return vj;
     };
     for (std::size_t i = 0; i < owned; ++i) {
       double d = 0.0;
@@ -221,7 +283,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   const NeighbourList& nl = ctx.neighbours;
   const auto& materials = ctx.scene.materials;
   const std::size_t owned = p.nOwned, all = p.size();
-  StokesOperators op{p, nl, work, owned, settings.extrapolateWallPressure};
+  StokesOperators op{p, nl, work, owned, settings.extrapolateWallPressure, settings.mirroredWallVelocity};
   auto viscosity = [&](std::size_t j) { return materials[static_cast<std::size_t>(p.material[j])].viscosity; };
 
   // Volumes, the particles with a pressure (fluid, or a wall particle with a fluid neighbour) and the
@@ -245,6 +307,26 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   }
   ctx.refreshHalo(work.hasPressure, 1);
   ctx.refreshHalo(work.shepard, 1);
+  // The signs of the mirrored extension: component a of a wall particle's velocity reverses once for each
+  // face of the wall box it lies beyond, other than the faces normal to a (extendToWalls).
+  if (settings.mirroredWallVelocity) {
+    work.wallSign.assign(3 * all, 1.0);
+    work.extended.assign(3 * all, 0.0);
+    work.wallGradient.assign(3 * all, 0.0);
+    const int dimension = ctx.scene.dimension;
+    for (std::size_t j = 0; j < owned; ++j) {
+      if (op.isFluid(j)) continue;
+      bool beyond[3] = {false, false, false};
+      int count = 0;
+      for (int a = 0; a < dimension; ++a) {
+        beyond[a] = p.pos[j][a] < settings.wallMin[a] || p.pos[j][a] > settings.wallMax[a];
+        count += beyond[a] ? 1 : 0;
+      }
+      for (int a = 0; a < 3; ++a)
+        work.wallSign[3 * j + static_cast<std::size_t>(a)] = (count - (beyond[a] ? 1 : 0)) % 2 != 0 ? -1.0 : 1.0;
+    }
+    ctx.refreshHalo(work.wallSign, 3);
+  }
   pressureCount = sumOver(ctx, pressureCount);
 
   // Morris pair weights (eq. 8), the Jacobi diagonal, and F = m a + sum_{wall j} w_ij v_j.
@@ -256,8 +338,9 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
     const double mui = viscosity(i);
     double diagonal = 0.0;
     Vec3 f = p.mass[i] * p.accel[i];
-    const double di =
-        settings.wallBox ? distanceInside(settings.wallMin, settings.wallMax, p.pos[i], ctx.scene.dimension) : 0.0;
+    const double di = settings.wallDistanceViscosity
+                          ? distanceInside(settings.wallMin, settings.wallMax, p.pos[i], ctx.scene.dimension)
+                          : 0.0;
     forEachNeighbour(p, nl, i, [&](const PairView& pair) {
       const double w = morrisWeight(
           -work.volume[i] * work.volume[pair.j] * pairViscositySum(mui, viscosity(pair.j), settings.viscosityMean),
@@ -270,7 +353,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
       // wall pair: v_j - v_wall = -(d_j / d_i) (v_i - v_wall), so w (v_i - v_j) = w beta (v_i - v_wall)
       // (Morris, Fox & Zhu 1997, section 3.1, beta = min(1.5, 1 + d_j / d_i)); beta = 1 without a wall box
       double beta = 1.0;
-      if (settings.wallBox && di > 0.0)
+      if (settings.wallDistanceViscosity && di > 0.0)
         beta = std::min(
             1.5, 1.0 + distanceOutside(settings.wallMin, settings.wallMax, p.pos[pair.j], ctx.scene.dimension) / di);
       diagonal += beta * w;
@@ -373,7 +456,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
     for (std::size_t i = 0; i < owned; ++i) rzReference += r[i] * z[i];
     rzReference = sumOver(ctx, rzReference);
     op.preparePressure(ctx, work.pressure);
-    op.gradient(work.pressure, work.gradient);
+    op.gradient(ctx, work.pressure, work.gradient);
     std::fill(work.correction.begin(), work.correction.end(), 0.0);
     inner += solveViscous(ctx, op, work.gradient, work.correction, innerTolerance, settings.maxInnerIterations);
     ctx.refreshHalo(work.correction, 3);
@@ -398,7 +481,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   int iteration = 0;
   while (rz > target && rz > 0.0 && iteration < settings.maxIterations) {
     op.preparePressure(ctx, d);
-    op.gradient(d, work.gradient);
+    op.gradient(ctx, d, work.gradient);
     std::fill(work.correction.begin(), work.correction.end(), 0.0);
     inner += solveViscous(ctx, op, work.gradient, work.correction, innerTolerance, settings.maxInnerIterations);
     ctx.refreshHalo(work.correction, 3);
@@ -433,7 +516,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   }
   // v = K^-1 (F - B^T p) for the final p (the updates above carry the inner solves' errors).
   op.preparePressure(ctx, work.pressure);
-  op.gradient(work.pressure, work.gradient);
+  op.gradient(ctx, work.pressure, work.gradient);
   for (std::size_t c = 0; c < 3 * owned; ++c) work.gradient[c] = work.force[c] - work.gradient[c];
   inner += solveViscous(ctx, op, work.gradient, v, innerTolerance, settings.maxInnerIterations);
 

@@ -15,12 +15,18 @@ struct StokesSettings {
   int maxIterations = 1000;        ///< outer (Schur-complement) CG iterations before the run stops with an error
   int maxInnerIterations = 20000;  ///< inner (viscous block) CG iterations per solve
   double innerTolerance = 1e-2;    ///< inner relative tolerance, in units of the outer one
-  /// No-slip walls on the faces of [wallMin, wallMax] (fluid inside): the wall particles' velocity in the
-  /// viscous block is extrapolated by the wall distances (Morris et al. 1997, section 3.1); else prescribed.
+  /// The no-slip walls are the faces of [wallMin, wallMax] (fluid inside).
   bool wallBox = false;
+  /// The wall particles' velocity in the viscous block extrapolated by the distances to the wall box's faces
+  /// (Morris et al. 1997, section 3.1); else prescribed.
+  bool wallDistanceViscosity = false;
   /// Wall pressures extrapolated from the fluid (Shepard), with the divergence the exact transpose of that
   /// gradient; false: every wall particle with a fluid neighbour carries a pressure unknown and a div v = 0 row.
   bool extrapolateWallPressure = false;
+  /// Wall velocities in the divergence constraint (and, transposed, the pressure gradient) extended from
+  /// the fluid's across the faces of the wall box (tangential part reversed, normal part kept; needs
+  /// wallBox); false: the prescribed wall velocities.
+  bool mirroredWallVelocity = false;
   Vec3 wallMin{}, wallMax{};
   double stabilisation = 0.0;  ///< beta of the pressure stabilisation C (0: none)
   /// the pair viscosity of unlike materials in K: mu_i + mu_j, or 2 x their harmonic mean (ViscosityMean.hpp)
@@ -33,6 +39,8 @@ struct StokesWorkspace {
   /// sum_j w_ij; V = m / rho; 1 where the operators see a pressure; the Schur diagonal; wall 1 / sum_f W_wf;
   /// the wall rows of the divergence (scratch)
   std::vector<double> kDiagonal, volume, hasPressure, schurDiagonal, shepard, wallRow;
+  /// mirrored wall velocities: the signs S_w, the extended velocity and the wall gradients (3 per particle)
+  std::vector<double> wallSign, extended, wallGradient;
   std::vector<double> force, velocity, pressure;        ///< F (3 per owned), v (3 per particle), p (per particle)
   std::vector<double> residual, z, direction, product;  ///< outer CG (pressure space)
   std::vector<double> gradient, correction;             ///< B^T d (3 per owned), K^-1 B^T d (3 per particle)
