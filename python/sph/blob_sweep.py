@@ -154,9 +154,9 @@ def analyse_stokes_run(rundir, mu):
             "v_max_overall_m_s": v, "v_mean_m_s": v, "v_std_m_s": 0.0, "v_plateau_m_s": v, "settled": "yes",
             "rise_last20_pct": float("nan"), "t90_s": 0.0, "t_phase_end_s": 0.0, "phase_end": "t = 0 solve",
             "v_centroid_m_s": vc, "centroid_drop_m": 0.0, "Re": RHO_FLUID * v * R / mu, "limit": "stokes flow speed",
-            "limit_frac": 1.0, "dt_typical_s": float("nan"), "mass_first_kg": math.fsum(s.mass),
+            "limit_frac": 1.0, "dt_typical_s": None, "mass_first_kg": math.fsum(s.mass),
             "mass_last_kg": math.fsum(s.mass), "mass_exact": "yes", "outside_per_snapshot": str(outside),
-            "snapshots": 1, "steps": 0, "sound_speed_m_s": float("nan")}
+            "snapshots": 1, "steps": 0, "sound_speed_m_s": None}
 
 
 def reused_rows(md_path, below):
