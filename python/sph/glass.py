@@ -28,9 +28,11 @@ faces (`--boundary reflective`, the solver's reflective walls, Libersky et al. 1
 is uniform up to the walls as the solver's mirror images see it; particles leaving are wrapped or
 mirrored back.
 
-Tiling. `--tile K` (periodic only) relaxes one tile of 1/K of the box per axis and replicates it K
-times per axis: a periodic glass tiles without seams, and the cost falls by K^d, at the price of a
-period of L/K in the arrangement.
+Tiling. `--tile K` relaxes one tile of 1/K of the box per axis and replicates it K times per axis,
+so the cost falls by K^d, at the price of a period of L/K (periodic) or 2L/K (reflective) in the
+arrangement. A periodic tile is copied as it is; a reflective tile is mirrored in every other copy
+along each axis, so across each seam a tile meets its own mirror image: the very images it was
+relaxed against, and the box's outer faces stay walls. Either way there are no seams in the density.
 
 File (SWIFT layout, read by `initial_conditions.builder: file`; positions in the scene's frame, no
 Shift): /PartType0/Coordinates (N x 3, unused components 0), Masses (density x box volume / N),
@@ -107,17 +109,11 @@ def density_and_gradient(x, lo, hi, h, boundary):
 
 
 def min_separation(x, lo, hi, boundary, reach):
-    """Smallest distance between two particles (or a particle and an image of another; under
-    `reflective` a particle's own mirror image, at twice its wall distance, is not counted)."""
-    allpos, src = images(x, lo, hi, reach, boundary)
-    tree = _tree(allpos)
-    d, k = tree.query(x, k=3)
-    best = np.inf
-    for col in (1, 2):
-        other = src[k[:, col]] != np.arange(len(x))
-        if np.any(other):
-            best = min(best, float(d[other, col].min()))
-    return best
+    """Smallest distance between a particle and another particle or an image (under `reflective`
+    its own mirror image too, at twice its wall distance: a neighbour the solver's ghosts give it)."""
+    allpos, _ = images(x, lo, hi, reach, boundary)
+    d, _ = _tree(allpos).query(x, k=2)  # the nearest is the particle itself
+    return float(d[:, 1].min())
 
 
 def displaced_lattice(lo, hi, spacing, rng, boundary, displacement=START_DISPLACEMENT):
@@ -173,8 +169,8 @@ def make_glass(lo, hi, spacing, boundary="reflective", eta=1.5, seed=1, iteratio
     lo, hi = np.asarray(lo, float), np.asarray(hi, float)
     if boundary not in ("periodic", "reflective"):
         raise ValueError(f"boundary must be periodic or reflective, got {boundary!r}")
-    if tile < 1 or (tile > 1 and boundary != "periodic"):
-        raise ValueError("tile must be >= 1, and > 1 only with the periodic boundary")
+    if tile < 1:
+        raise ValueError("tile must be >= 1")
     tile_hi = lo + (hi - lo) / tile
     rng = np.random.default_rng(seed)
     x, counts = displaced_lattice(lo, tile_hi, spacing, rng, boundary)
@@ -185,7 +181,15 @@ def make_glass(lo, hi, spacing, boundary="reflective", eta=1.5, seed=1, iteratio
     x, steps, scatter = relax(x, lo, tile_hi, h, boundary, iterations, kappa, tolerance, log)
     if tile > 1:
         offsets = np.stack([g.ravel() for g in np.meshgrid(*[np.arange(tile)] * len(lo), indexing="ij")], 1)
-        x = np.concatenate([x + o * (tile_hi - lo) for o in offsets])
+        width = tile_hi - lo
+        copies = []
+        for o in offsets:
+            y = x.copy()
+            if boundary == "reflective":  # odd copies mirrored: each seam joins mirror images
+                odd = o % 2 == 1
+                y[:, odd] = (lo + tile_hi - y)[:, odd]
+            copies.append(y + o * width)
+        x = np.concatenate(copies)
     return x, h, steps, scatter
 
 
@@ -227,7 +231,7 @@ def main(argv=None):
     p.add_argument("--iterations", type=int, default=500, help="most relaxation steps (500)")
     p.add_argument("--kappa", type=float, default=0.3, help="first step, in units of h^2 (0.3)")
     p.add_argument("--tolerance", type=float, default=1e-4, help="stop at this density scatter (1e-4)")
-    p.add_argument("--tile", type=int, default=1, help="relax 1/K of the box per axis and replicate (periodic)")
+    p.add_argument("--tile", type=int, default=1, help="relax 1/K of the box per axis and replicate it (reflective: mirrored)")
     a = p.parse_args(argv)
     if len(a.min) != len(a.max) or len(a.min) not in (2, 3):
         p.error("--min and --max need 2 or 3 numbers each, as many of one as of the other")

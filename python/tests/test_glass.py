@@ -1,7 +1,7 @@
 # test_glass: sph.glass makes arrangements whose density, measured by the solver itself, is uniform, with no close pairs and no lattice directions, reproducibly, in 2D and 3D, periodic and between reflective walls.
 """usage: python3 python/tests/test_glass.py [SPH_EXECUTABLE]     (default: build/sph)
 
-For each case (2D periodic 32^2, 2D reflective 32^2, 3D periodic 10^3 in the unit box) it builds the
+For each case (2D periodic 32^2, 2D reflective 32^2, both tiled 2 x 2, 3D periodic 10^3, unit box) it builds the
 glass with sph.glass, loads it into the solver (`initial_conditions.builder: file`, Wendland C2,
 variable h eta 1.5, summation density: the Sedov scenes' density) and reads the solver's density of
 the t = 0 snapshot. That is the independent measure: another code (C++), another smoothing length
@@ -12,14 +12,17 @@ mirror images. Checks:
     Sedov target (scatter <= 5 % behind the shock), so the arrangement's own noise cannot use up the
     target; a Poisson arrangement has about 10-20 % (a kernel sum over ~20-100 neighbours);
   - the mean density is within 1 % of the nominal one (mass = rho V / N);
-  - no two particles closer than 0.7 dx (a Poisson arrangement has pairs at ~0.01 dx);
+  - no two particles closer than 0.5 dx, half the mean spacing (a lattice: 1 dx; a Poisson
+    arrangement has pairs at ~0.01-0.1 dx); a particle's own mirror image at a wall counts, as the
+    solver's ghosts give it one;
   - no lattice imprint: the structure factor S(k) = |sum_k exp(i k.x)|^2 / N at the start lattice's
     reciprocal vectors (2 pi / dx along an axis and along a diagonal) is below N/20 (a lattice: N; a
     random arrangement: 1 on average; measured 0.7-4 in the open, 9 with the walls, whose mirror
     images order the first rows into layers, and 9 tiled 2 x 2, where the 4 tiles add in phase;
     relaxed from a start displaced only within each lattice cell it is 180-320 of 1024: it fails);
   - the same seed gives the same file bit for bit, another seed another arrangement;
-  - a periodic glass tiled 2 x 2 (`--tile 2`) has the same solver density scatter bound (no seams).
+  - a glass tiled 2 x 2 (`--tile 2`: periodic copies, or mirrored copies between reflective walls)
+    meets the same bounds (no seams).
 Exit status: 0 passed, 1 failed, 77 skipped (numpy, scipy or h5py missing).
 """
 import os
@@ -100,8 +103,8 @@ def check_case(sph, work, dim, n, boundary, iterations, failures, tile=1):
         failures.append(f"{name}: scatter {s_glass:.3g} not below 1/20 of the Poisson {s_poisson:.3g}")
     if not abs(np.mean(rho) - 1.0) < 0.01:
         failures.append(f"{name}: mean density {np.mean(rho):.5f} not within 1 % of 1")
-    if not sep > 0.7:
-        failures.append(f"{name}: closest pair {sep:.3f} dx <= 0.7 dx")
+    if not sep > 0.5:
+        failures.append(f"{name}: closest pair {sep:.3f} dx <= 0.5 dx")
     if not s_k < len(x) / 20:
         failures.append(f"{name}: structure factor {s_k:.2f} at a lattice vector >= N/20 = {len(x) / 20}")
 
@@ -128,6 +131,7 @@ def main():
         check_case(sph, work, 2, 32, "periodic", 300, failures)
         check_case(sph, work, 2, 32, "reflective", 300, failures)
         check_case(sph, work, 2, 32, "periodic", 300, failures, tile=2)
+        check_case(sph, work, 2, 32, "reflective", 300, failures, tile=2)
         check_case(sph, work, 3, 10, "periodic", 200, failures)
     for msg in failures:
         print("FAILED:", msg)
