@@ -4,7 +4,9 @@
 # [-0.5, 0.5]^3 m (dx = 0.02083 m), reflective walls (0.15 m beyond the shock at t_end). The energy
 # goes into the particles within 0.0625 m (3 dx) of the centre, weighted by the cubic B-spline of that
 # support (initial_conditions.energy_deposits); ambient pressure 1e-5 Pa.
-# The Sedov scheme of cases/sedov_2d.yaml (README, 'Sedov-Taylor blasts'). Run on 2 ranks:
+# The Sedov scheme of cases/sedov_2d.yaml (README, 'Sedov-Taylor blasts'), with the compatible energy
+# update from 2026-12-22 (energy to round-off; the trade atlas benchmarks/trade/sedov_3d.yaml was
+# measured before, without it). cases/sedov_3d_1e5.yaml is the same particles in a smaller box. Run:
 #   mpirun -np 2 build/sph cases/sedov_3d.yaml && python3 -m sph.compare_sedov output/sedov_3d
 scene: sedov_3d
 dimension: 3
@@ -26,6 +28,6 @@ physics:
   equation_of_state: {}
   pressure_gradient: {}
   artificial_viscosity: {alpha: 1.0, beta: 2.0, eta2_factor: 0.01}
-  energy_equation: {form: lagrangian, energy_rate_limit: true}
+  energy_equation: {form: lagrangian, energy_rate_limit: true, compatible: true}
 time: {mode: adaptive, courant: 0.3, end: 0.05, progress_every: 50}
 output: {directory: output/sedov_3d, every_time: 0.005}
