@@ -3,7 +3,7 @@
 # (README 'Glass initial arrangement'): the lattice's diagonals, along which particles stream through
 # the shock, are gone. The glass (python3 -m sph.glass: a lattice displaced by 2 spacings, relaxed by particle
 # shifting against mirror images of the walls, seed 1, 500 steps) is made first:
-#   PYTHONPATH=python python3 -m sph.glass output/glass/sedov_2d_glass.hdf5 --min -0.5 -0.5 \
+#   PYTHONPATH=python python3 -m sph.glass cases/glass/sedov_2d_glass.hdf5 --min -0.5 -0.5 \
 #       --max 0.5 0.5 --spacing 0.009615384615384616
 #   build/sph cases/sedov_2d_glass.yaml && python3 -m sph.compare_sedov output/sedov_2d_glass --rho0 1
 #   (the file has no lattice: compare_sedov takes rho0 = 1 from --rho0 1)
@@ -21,7 +21,7 @@ materials:
     eos: {type: ideal_gas, gamma: 1.6666666666666667}
 initial_conditions:
   builder: file
-  file: ../output/glass/sedov_2d_glass.hdf5   # relative to this file: the repository's output/
+  file: glass/sedov_2d_glass.hdf5   # relative to this file: shipped in cases/glass/, made by the command above
   material: gas
   internal_energy: 1.5e-5
   energy_deposits:
