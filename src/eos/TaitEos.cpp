@@ -21,13 +21,21 @@ class TaitEos final : public EquationOfStateModel {
         soundExponent_(0.5 * (gamma - 1.0)),
         inverseExponent_(1.0 / gamma) {}
   std::string name() const override { return "tait"; }
-  double pressure(double rho, double) const override { return b_ * (std::pow(rho / restDensity_, gamma_) - 1.0); }
-  double soundSpeed(double rho, double) const override { return c_ * std::pow(rho / restDensity_, soundExponent_); }
+  double pressure(double rho, double) const override { return b_ * (power(rho / restDensity_, gamma_) - 1.0); }
+  double soundSpeed(double rho, double) const override { return c_ * power(rho / restDensity_, soundExponent_); }
   void compute(const double* rho, const double*, double* p, double* c, std::size_t n) const override {
+    if (gamma_ == 7.0) {  // the usual gamma: integer powers, a loop the compiler vectorises
+      for (std::size_t k = 0; k < n; ++k) {
+        const double ratio = rho[k] / restDensity_;
+        p[k] = b_ * (power7(ratio) - 1.0);
+        c[k] = c_ * power3(ratio);
+      }
+      return;
+    }
     for (std::size_t k = 0; k < n; ++k) {
       const double ratio = rho[k] / restDensity_;
-      p[k] = b_ * (std::pow(ratio, gamma_) - 1.0);
-      c[k] = c_ * std::pow(ratio, soundExponent_);
+      p[k] = b_ * (power(ratio, gamma_) - 1.0);
+      c[k] = c_ * power(ratio, soundExponent_);
     }
   }
   bool usesInternalEnergy() const override { return false; }
@@ -44,6 +52,19 @@ class TaitEos final : public EquationOfStateModel {
   double b_;         ///< B = (rho0 c) c / gamma, as the pressure evaluates it
   double bInverse_;  ///< B = rho0 (c^2) / gamma, as the inverse evaluates it (may differ in the last bit)
   double soundExponent_, inverseExponent_;
+
+  /// x^3 and x^7 by multiplications (within a few ulp of pow's, at a tenth of its cost).
+  static double power3(double x) { return x * x * x; }
+  static double power7(double x) {
+    const double x2 = x * x;
+    return x2 * x2 * x2 * x;
+  }
+  /// x^e, by the integer powers above where e is 3 or 7: the one rule of pressure, soundSpeed and compute.
+  static double power(double x, double e) {
+    if (e == 7.0) return power7(x);
+    if (e == 3.0) return power3(x);
+    return std::pow(x, e);
+  }
 };
 
 }  // namespace
