@@ -90,6 +90,12 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME python_sedov
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_sedov.py)
   set_tests_properties(python_sedov PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${SPH_PYTHON_ENV}")
+  # python_compare_snapshots: the before/after tool matches particles by id and never reports
+  # "identical" for a path with nothing to compare.
+  add_test(NAME python_compare_snapshots
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_compare_snapshots.py)
+  set_tests_properties(python_compare_snapshots PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120
+    ENVIRONMENT "${SPH_PYTHON_ENV}")
   # python_glass: sph.glass arrangements (2D/3D, periodic, reflective, tiled) have a uniform density as
   # the solver measures it (below 0.5 % and 1/20 of a Poisson arrangement's), no close pairs, no
   # lattice imprint, and are reproducible from their seed (runs build/sph).

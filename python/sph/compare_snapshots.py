@@ -7,7 +7,11 @@ one of them writes. For "same results before and after a change" checks:
     bash tools/snapshot_cases.sh NEW_BINARY /tmp/after
     python3 -m sph.compare_snapshots /tmp/before /tmp/after
 
-Exit status 1 when any common dataset differs by more than --tolerance (default 1e-14, relative).
+A tree is a directory of run directories (each with snapshot_*.h5), or one run directory. Particles
+are matched by ParticleIDs within each particle group (a run on another rank count writes them in
+another order); a group without ids, or whose ids differ, is compared in storage order.
+Exit status 1 when any common dataset differs by more than --tolerance (default 1e-14, relative),
+2 when no snapshot was found to compare (a wrong path must not read as "identical").
 """
 import argparse
 import glob
@@ -35,6 +39,15 @@ def datasets(f):
     return set(names)
 
 
+def id_order(f, name):
+    """The permutation that sorts the particles of dataset `name`'s group by id (None: keep storage order)."""
+    group = name.rsplit("/", 1)[0] if "/" in name else ""
+    ids_name = group + "/ParticleIDs"
+    if not group or ids_name not in f or f[name].shape[:1] != f[ids_name].shape[:1]:
+        return None
+    return np.argsort(f[ids_name][()], kind="stable")
+
+
 def compare_files(path_a, path_b):
     import h5py
 
@@ -46,6 +59,11 @@ def compare_files(path_a, path_b):
                 continue
             x = solver_frame(fa, name, fa[name][()]).astype(float)
             y = solver_frame(fb, name, fb[name][()]).astype(float)
+            order_a, order_b = id_order(fa, name), id_order(fb, name)
+            if order_a is not None and order_b is not None and x.shape == y.shape:
+                group = name.rsplit("/", 1)[0]
+                if np.array_equal(fa[group + "/ParticleIDs"][()][order_a], fb[group + "/ParticleIDs"][()][order_b]):
+                    x, y = x[order_a], y[order_b]
             if x.shape != y.shape:
                 worst[name] = float("inf")
                 continue
@@ -61,8 +79,14 @@ def main():
     ap.add_argument("tree_b")
     ap.add_argument("--tolerance", type=float, default=1e-14)
     args = ap.parse_args()
-    overall, bad = 0.0, False
-    for case in sorted(os.listdir(args.tree_a)):
+    for tree in (args.tree_a, args.tree_b):
+        if not os.path.isdir(tree):
+            print(f"{tree}: not a directory", file=sys.stderr)
+            return 2
+    overall, bad, compared = 0.0, False, 0
+    # one run directory, or a directory of them
+    cases = [""] if glob.glob(os.path.join(args.tree_a, "snapshot_*.h5")) else sorted(os.listdir(args.tree_a))
+    for case in cases:
         for snap in sorted(glob.glob(os.path.join(args.tree_a, case, "snapshot_*.h5"))):
             other = os.path.join(args.tree_b, case, os.path.basename(snap))
             if not os.path.exists(other):
@@ -70,6 +94,7 @@ def main():
                 bad = True
                 continue
             worst, only_a, only_b = compare_files(snap, other)
+            compared += 1
             for name, value in worst.items():
                 overall = max(overall, value)
                 if value > args.tolerance:
@@ -78,7 +103,11 @@ def main():
             if snap.endswith("_0000.h5") and (only_a or only_b):
                 print(f"{case}: only in {args.tree_a}: {' '.join(only_a) or '-'}; only in {args.tree_b}: "
                       f"{' '.join(only_b) or '-'}")
-    print(f"largest relative difference over every dataset both write: {overall:.3g}")
+    if compared == 0:
+        print(f"no snapshot_*.h5 of {args.tree_a} (or of its run directories) has a counterpart to compare",
+              file=sys.stderr)
+        return 2
+    print(f"largest relative difference over every dataset both write ({compared} snapshots): {overall:.3g}")
     return 1 if bad else 0
 
 
