@@ -49,6 +49,7 @@ sph_add_test(test_decomposition test_decomposition.cpp RANKS 1)
 sph_add_test(test_steady_state test_steady_state.cpp RANKS 1 2)
 sph_add_test(test_implicit_viscosity test_implicit_viscosity.cpp RANKS 1 2)
 sph_add_test(test_stokes test_stokes.cpp RANKS 1 2)
+sph_add_test(test_stokes_sphere test_stokes_sphere.cpp RANKS 2)
 sph_add_test(test_conductivity test_conductivity.cpp RANKS 1 2)
 sph_add_test(test_eos test_eos.cpp RANKS 1)
 sph_add_test(test_initial_conditions_file test_initial_conditions_file.cpp RANKS 1 2)
@@ -125,6 +126,16 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME python_stokes_reference
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_stokes_reference.py)
   set_tests_properties(python_stokes_reference PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
+endif()
+
+# python_stokes_sphere_reference: the 3D finite-element Stokes reference of the sinking sphere (Taylor-Hood
+# on tetrahedra with the set-up's symmetry against an exact solution of the same symmetry); exits 77
+# (skipped) without scikit-fem or sympy.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME python_stokes_sphere_reference
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_stokes_sphere_reference.py)
+  set_tests_properties(python_stokes_sphere_reference PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
 endif()
 

@@ -27,10 +27,11 @@ if [ "${1:-}" = "--python" ]; then
       2>/dev/null ||
     python3 -m pip install -q swiftsimio yt "numpy<2.4" ||
     python3 -m pip install -q --break-system-packages swiftsimio yt "numpy<2.4"
-  # scikit-fem (with scipy): the finite-element Stokes reference of the sinking blob (sph.stokes_reference).
-  python3 -c "import skfem, scipy" 2>/dev/null ||
-    python3 -m pip install -q scikit-fem ||
-    python3 -m pip install -q --break-system-packages scikit-fem
+  # scikit-fem (with scipy): the finite-element Stokes references of the sinking blob and sphere
+  # (sph.stokes_reference, sph.stokes_sphere_reference); sympy: their tests' exact solutions.
+  python3 -c "import skfem, scipy, sympy" 2>/dev/null ||
+    python3 -m pip install -q scikit-fem sympy ||
+    python3 -m pip install -q --break-system-packages scikit-fem sympy
   # The package python/sph (python3 -m sph.plot_sod ...), editable: skipped when this checkout's is importable.
   pkg="$(cd "$(dirname "${BASH_SOURCE[0]}")/../python" && pwd)"
   (cd / && python3 -c 'import os, sys, sph; sys.exit(os.path.realpath(os.path.dirname(sph.__file__)) != sys.argv[1])' \

@@ -1,0 +1,81 @@
+// The Stokes-regime integrator in 3D: the coarse sinking sphere (cases/sphere_stokes_3d_16.yaml) at t = 0
+// against the finite-element Stokes solution of the same set-up (python/sph/stokes_sphere_reference.py),
+// and 1 rank against 2 ranks.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "mpi_support.hpp"
+#include "sph/Simulation.hpp"
+
+using namespace sph;
+
+namespace {
+
+const RunOptions kQuiet{"", false, true};
+const char* kScene = "cases/sphere_stokes_3d_16.yaml";
+
+/// The sphere's mean vertical velocity and the largest fluid speed, m/s; the sphere's particles are those
+/// of 1.5 times the fluid's mass (the scene's region).
+void sphereSpeeds(const GatheredParticles& g, double& sphereMeanVz, double& largest) {
+  const double fluidMass = *std::min_element(g.mass.begin(), g.mass.end());
+  double sum = 0.0;
+  long count = 0;
+  largest = 0.0;
+  for (std::size_t i = 0; i < g.id.size(); ++i) {
+    largest = std::max(largest, norm(g.vel[i]));
+    if (g.mass[i] < 1.25 * fluidMass) continue;
+    sum += g.vel[i][2];
+    ++count;
+  }
+  sphereMeanVz = count > 0 ? sum / static_cast<double>(count) : 0.0;
+}
+
+}  // namespace
+
+// The t = 0 flow at 16^3 against the FE solve of the same set-up, both at the particles (python3 -m
+// sph.stokes_sphere_reference --cells 10 --edge-refine 1 --radius 1.4833e-4 --points SNAPSHOT --out
+// FIELD.npz: Taylor-Hood, the sphere's mean speed within 0.9 % over four meshes; the radius that holds
+// the 56 sphere particles' volume, 0.967 of the exact sphere's, so both carry the same buoyancy): there
+// the FE sphere mean v_z is -1.561314e-5 m/s and the FE largest speed 2.081876e-5 m/s at mu = 1 Pa s.
+// At the scene's tolerance 1e-3 (at 1e-4 and 1e-5 the Schur-complement iteration stagnates near 2e-4 in
+// 3D) the measured SPH / FE is 1.074 (sphere mean) and 1.053 (largest speed), L2 difference 0.155; 46^3:
+// README, 'A sphere sinking in 3D'. The bounds are those measured errors plus 1 %.
+TEST(StokesSphere, CoarseSphereSpeedAgainstFiniteElements) {
+  ParamTree t = sphtest::sceneFromSource(kScene, {});
+  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
+  const GatheredParticles g = sim.gather();
+  if (sphtest::worldRank() != 0) return;
+  double mean = 0.0, largest = 0.0;
+  sphereSpeeds(g, mean, largest);
+  const double mu = 5.0e3;
+  EXPECT_NEAR(mean / (-1.561314e-5 / mu), 1.0, 0.084);
+  EXPECT_NEAR(largest / (2.081876e-5 / mu), 1.0, 0.063);
+}
+
+// The t = 0 solve on 2 ranks and on 1: the solves sum their dot products in another order, so they agree
+// to the solver tolerance, not bit for bit. In 3D neither wall form converges to the 2D test's 1e-11 (the
+// Schur-complement iteration stagnates near 2e-4 with wall pressures unknown, 2.6e-6 extrapolated), so
+// extrapolated at 1e-5, and the bound ten times the tolerance, as the 2D test's 1e-10 at 1e-11.
+// Measured: 3.0e-6 of the largest speed (at the scene's 1e-3, unknown: 2.1e-4).
+TEST(StokesSphere, OneRankAgreesWithTwo) {
+  if (sphtest::worldSize() < 2) GTEST_SKIP() << "needs 2 or more ranks";
+  const std::vector<std::string> overrides = {"time.stokes.tolerance=1e-5", "time.stokes.wall_pressure=extrapolated"};
+  ParamTree t = sphtest::sceneFromSource(kScene, overrides);
+  Simulation parallel(MPI_COMM_WORLD, t, kQuiet);
+  const GatheredParticles par = parallel.gather();
+  if (sphtest::worldRank() != 0) return;
+  ParamTree ts = sphtest::sceneFromSource(kScene, overrides);
+  Simulation serial(MPI_COMM_SELF, ts, kQuiet);
+  const GatheredParticles ser = serial.gather();
+  ASSERT_EQ(par.id, ser.id);
+  double worstV = 0.0, vmax = 0.0;
+  for (std::size_t i = 0; i < ser.id.size(); ++i) vmax = std::max(vmax, norm(ser.vel[i]));
+  for (std::size_t i = 0; i < ser.id.size(); ++i) worstV = std::max(worstV, norm(par.vel[i] - ser.vel[i]) / vmax);
+  std::printf("1 vs 2 ranks: largest velocity difference %.3e of the largest speed\n", worstV);
+  EXPECT_GT(vmax, 0.0);
+  EXPECT_LT(worstV, 1e-4);  // 10 x the tolerance
+}
