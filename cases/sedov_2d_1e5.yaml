@@ -4,7 +4,10 @@
 # 0.1 s; python3 -m sph.sedov). Equal-mass particles on [-0.5, 0.5]^2 m (dx = 0.003125 m), reflective
 # walls. The energy goes into the particles within 0.009375 m (3 dx) of the centre, weighted by the
 # cubic B-spline of that support (initial_conditions.energy_deposits); ambient pressure 1e-5 Pa m.
-# The Sedov scheme of cases/sedov_2d.yaml (README, 'Sedov-Taylor blasts'). Run on 2 ranks:
+# The Sedov scheme of cases/sedov_2d.yaml (README, 'Sedov-Taylor blasts') but with a wider kernel,
+# eta 2.4 (h = 2.4 dx, about 72 neighbours; from 2026-12-22, was 1.5): it smooths the lattice's
+# density ripples behind the shock (worst-bin scatter 2.4-4.4 % against 6.0-6.8 % at eta 1.5) and keeps
+# the shock radius within 0.25 %, at the cost of a lower peak (88-93 %) and a larger L1. Run on 2 ranks:
 #   mpirun -np 2 build/sph cases/sedov_2d_1e5.yaml && python3 -m sph.compare_sedov output/sedov_2d_1e5
 scene: sedov_2d_1e5
 dimension: 2
@@ -20,7 +23,7 @@ initial_conditions:
   energy_deposits:
     - {center: [0.0, 0.0], radius: 0.009375, energy: 1.0}
 kernel: wendland_c2
-smoothing_length: {mode: variable, eta: 1.5}
+smoothing_length: {mode: variable, eta: 2.4}
 physics:
   summation_density: {}
   equation_of_state: {}
