@@ -132,6 +132,37 @@ struct Candidate {
   std::uint32_t j;
 };
 
+/// Writes the candidates [begin, end) of the cell order after the n kept ones in the scratch and
+/// keeps (advances n past) those within support h_ij + skin of particle i (support: the kernels'), without a branch;
+/// returns n.
+inline std::size_t keepInReach(double support, const Vec3& xi, double hi, std::size_t i, std::size_t begin,
+                               std::size_t end, const std::vector<CellOrdered>& packed,
+                               const std::vector<std::uint32_t>& sorted, double skin, std::vector<Candidate>& scratch,
+                               std::size_t n) {
+  if (scratch.size() < n + (end - begin)) scratch.resize(2 * (n + (end - begin)));
+  Candidate* out0 = scratch.data();
+  for (std::size_t s = begin; s < end; ++s) {
+    const std::uint32_t j = sorted[s];
+    const double r2 = norm2(xi - packed[s].x);
+    const double hij = pairSmoothingLength(hi, packed[s].h);
+    const double reachR = support * hij + skin;
+    out0[n] = {r2, hij, j};
+    n += static_cast<std::size_t>(!(r2 >= reachR * reachR) & (j != i));
+  }
+  return n;
+}
+
+/// Particle i's list from its n kept candidates, in their order: the kernels and, with SumDensity,
+/// the density sum from the self-contribution on.
+template <bool StoreW, bool SumDensity, class KD, class KG>
+inline void finishList(const Particles& p, PairKernels<KD, KG>& kernels, std::size_t i, double wSelf,
+                       const std::vector<Candidate>& scratch, std::size_t n, NeighbourList& out) {
+  double rho = SumDensity ? p.mass[i] * wSelf : 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+    appendPair<StoreW, SumDensity>(p, kernels, scratch[k].r2, scratch[k].hij, scratch[k].j, out, rho);
+  if constexpr (SumDensity) out.densitySum[i] = rho;
+}
+
 template <bool StoreW, bool SumDensity, class KD, class KG>
 void pairLoop(const Particles& p, const CellGrid& grid, const CellIndexing& cells,
               const std::vector<std::size_t>& cellStart, const std::vector<std::uint32_t>& sorted, double skin,
@@ -165,21 +196,9 @@ void pairLoop(const Particles& p, const CellGrid& grid, const CellIndexing& cell
           continue;
         const std::size_t first = cells.flat(c);
         const std::size_t begin = cellStart[first], end = cellStart[first + static_cast<std::size_t>(x1 - x0) + 1];
-        if (scratch.size() < n + (end - begin)) scratch.resize(2 * (n + (end - begin)));
-        Candidate* out0 = scratch.data();
-        for (std::size_t s = begin; s < end; ++s) {
-          const std::uint32_t j = sorted[s];
-          const double r2 = norm2(xi - packed[s].x);
-          const double hij = pairSmoothingLength(hi, packed[s].h);
-          const double reachR = PairKernels<KD, KG>::support * hij + skin;
-          out0[n] = {r2, hij, j};
-          n += static_cast<std::size_t>(!(r2 >= reachR * reachR) & (j != i));
-        }
+        n = keepInReach(PairKernels<KD, KG>::support, xi, hi, i, begin, end, packed, sorted, skin, scratch, n);
       }
-    double rho = SumDensity ? p.mass[i] * wSelf : 0.0;
-    for (std::size_t k = 0; k < n; ++k)
-      appendPair<StoreW, SumDensity>(p, kernels, scratch[k].r2, scratch[k].hij, scratch[k].j, out, rho);
-    if constexpr (SumDensity) out.densitySum[i] = rho;
+    finishList<StoreW, SumDensity>(p, kernels, i, wSelf, scratch, n, out);
   }
   out.offset[nOwned] = out.index.size();
 }
@@ -249,23 +268,11 @@ void pairLoopRefined(const Particles& p, const CellGrid& grid, const CellIndexin
           const double cellReach = support * 0.5 * (hi + cellH[cell]) + skin;
           if (cellH[cell] <= 0.0 || gx * gx + gyz2 >= cellReach * cellReach) continue;
           const std::size_t begin = cellStart[cell], end = cellStart[cell + 1];
-          if (scratch.size() < n + (end - begin)) scratch.resize(2 * (n + (end - begin)));
-          Candidate* out0 = scratch.data();
-          for (std::size_t s = begin; s < end; ++s) {
-            const std::uint32_t j = sorted[s];
-            const double r2 = norm2(xi - packed[s].x);
-            const double hij = pairSmoothingLength(hi, packed[s].h);
-            const double reachR = support * hij + skin;
-            out0[n] = {r2, hij, j};
-            n += static_cast<std::size_t>(!(r2 >= reachR * reachR) & (j != i));
-          }
+          n = keepInReach(support, xi, hi, i, begin, end, packed, sorted, skin, scratch, n);
         }
       }
     }
-    double rho = SumDensity ? p.mass[i] * wSelf : 0.0;
-    for (std::size_t k = 0; k < n; ++k)
-      appendPair<StoreW, SumDensity>(p, kernels, scratch[k].r2, scratch[k].hij, scratch[k].j, out, rho);
-    if constexpr (SumDensity) out.densitySum[i] = rho;
+    finishList<StoreW, SumDensity>(p, kernels, i, wSelf, scratch, n, out);
   }
   out.offset[nOwned] = out.index.size();
 }
