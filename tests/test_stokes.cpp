@@ -163,6 +163,27 @@ TEST(StokesSolve, CoarseBlobSpeedAgainstFiniteElements) {
   EXPECT_NEAR(vmax / fe, 1.0, 0.06);
 }
 
+// The 40 x 40 blob (cases/blob_stokes.yaml) with h = 1.5 spacings: 2h is then 3 spacings, the distance from
+// the first fluid row to the outer wall row, so whether that pair is in the list is decided by round-off, and
+// its kernel weight is ~1e-60. Such a wall row must not carry a pressure unknown (its Schur diagonal would be
+// round-off, and its preconditioned residual would hide every other row's: the solve used to stop after one
+// iteration with the blob 4.7 x too fast). Against the FE maximum at the 40 x 40 cell centres
+// (python3 -m sph.stokes_reference --grid 40: 1.9780039e-5 m/s at mu = 1 Pa s) the measured ratio is 1.018
+// (L2 of the field 0.030); the bound is the 3 %.
+TEST(StokesSolve, WallRowAtTheSupportEdgeCarriesNoPressure) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/blob_stokes.yaml");
+  t.applyOverride("smoothing_length.value=3.75e-5");
+  t.applyOverride("time.stokes.tolerance=1e-3");
+  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
+  const GatheredParticles g = sim.gather();
+  if (rank != 0) return;
+  double vmax = 0.0;
+  for (const Vec3& v : g.vel) vmax = std::max(vmax, norm(v));
+  EXPECT_NEAR(vmax / (1.9780039e-5 / 5.0e3), 1.0, 0.03);
+}
+
 // Mirrored wall velocities in the constraint (time.stokes.wall_velocity: mirrored, with extrapolated wall
 // pressures) on the same 20 x 20 blob against the same FE maximum: measured 1.063 of the FE's (L2 of the
 // field 0.183), against 1.219 (L2 0.317) with extrapolated wall pressures alone, the walls' constraint

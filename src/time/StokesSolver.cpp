@@ -287,7 +287,11 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   auto viscosity = [&](std::size_t j) { return materials[static_cast<std::size_t>(p.material[j])].viscosity; };
 
   // Volumes, the particles with a pressure (fluid, or a wall particle with a fluid neighbour) and the
-  // wall particles' Shepard factors 1 / sum_f W_wf, halo included.
+  // wall particles' Shepard factors 1 / sum_f W_wf, halo included. A fluid neighbour counts when its
+  // kernel weight is above 1e-12 of the particle's strongest neighbour's: a lattice distance equal to
+  // the support 2h falls inside it or not by round-off, and a wall row coupled to the fluid only by
+  // such pairs (W ~ 1e-60) would be a pressure unknown with a round-off Schur diagonal, whose
+  // preconditioned residual then hides every other row's (the solve stopped after one iteration).
   work.volume.assign(all, 0.0);
   work.hasPressure.assign(all, 0.0);
   work.shepard.assign(all, 0.0);
@@ -296,7 +300,14 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   double pressureCount = 0.0;
   for (std::size_t i = 0; i < owned; ++i) {
     bool carries = op.isFluid(i);
-    for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1] && !carries; ++k) carries = op.isFluid(nl.index[k]);
+    if (!carries) {
+      double strongest = 0.0, strongestFluid = 0.0;
+      for (std::size_t k = nl.offset[i]; k < nl.offset[i + 1]; ++k) {
+        strongest = std::max(strongest, nl.W[k]);
+        if (op.isFluid(nl.index[k])) strongestFluid = std::max(strongestFluid, nl.W[k]);
+      }
+      carries = strongestFluid > 1e-12 * strongest;
+    }
     work.hasPressure[i] = carries ? 1.0 : 0.0;
     if (op.isUnknown(i)) pressureCount += 1.0;
     if (op.isFluid(i) || !carries) continue;
