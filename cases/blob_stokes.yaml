@@ -4,7 +4,13 @@
 # viscosity), integrated with time.integrator: stokes: each step the inertia-free Stokes flow of the
 # positions (pressure and velocity as one coupled system), then the particles advect with it at
 # dt = 0.25 h / max|v|. The run goes from rest (the t = 0 solve) until the blob's centroid is within
-# 1.5 R of the floor (python3 -m sph.compare_stokes --track).
+# 1.5 R of the floor (python3 -m sph.compare_stokes --track). h = 1.4 spacings (1.2 gave an L2
+# difference of 6.1 % from the FE field at t = 0, 1.4 gives 3.9 %). The constraint's kernel gradients are
+# corrected (gradient_correction: without it the div v = 0 rows of the disordered particles hold the blob
+# back, and it reaches 1.5 R at 1.64 x the time of the quasi-steady FE track of sph.blob_track_reference,
+# 1.9 x at h = 1.4), and the particles are shifted with A = 2 (shifting: with the correction alone the blob
+# runs 6 % ahead). With both it reaches 1.5 R at 1.002 of the FE track's time, its area within 1 %
+# (README, 'Stokes regime').
 scene: blob_stokes
 dimension: 2
 units: {length: m, mass: kg, time: s}
@@ -25,13 +31,14 @@ initial_conditions:
     # the blob: its particles carry 1.5 times the mass, so they start at the blob's rest density
     - {material: blob, shape: circle, center: [5.0e-4, 7.0e-4], radius: 1.5e-4, density: 1500.0, mass: 9.375e-7}
 kernel: wendland_c2
-smoothing_length: {mode: constant, value: 3.0e-5}
+smoothing_length: {mode: constant, value: 3.5e-5}
 physics:
   buoyancy: {g: [0.0, -9.81], ambient_density: 1000.0, materials: [blob]}
 time:
   integrator: stokes
   # tolerance 1e-3: the t = 0 velocity then agrees with the 1e-5 solve to 1e-4 (README, 'Stokes regime')
-  stokes: {tolerance: 1.0e-3, advection: midpoint}
+  # max_iterations 5000: a solve of the disordered particles took up to 1330 Schur-complement iterations
+  stokes: {tolerance: 1.0e-3, advection: midpoint, gradient_correction: true, shifting: 2.0, max_iterations: 5000}
   end: 3.0e5
   progress_every: 10
 output: {directory: output/blob_stokes, every_time: 1.0e4}

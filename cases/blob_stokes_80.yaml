@@ -1,4 +1,4 @@
-# The Stokes blob of cases/blob_stokes.yaml at 80 x 80 fluid particles (spacing 1.25e-05 m, h = 1.2 spacing, walls of
+# The Stokes blob of cases/blob_stokes.yaml at 80 x 80 fluid particles (spacing 1.25e-05 m, h = 1.4 spacings, walls of
 # three rows): the resolution study of its t = 0 velocity against the FE reference (README, 'Stokes regime').
 scene: blob_stokes_80
 dimension: 2
@@ -20,13 +20,13 @@ initial_conditions:
     # the blob: its particles carry 1.5 times the mass, so they start at the blob's rest density
     - {material: blob, shape: circle, center: [5.0e-4, 7.0e-4], radius: 1.5e-4, density: 1500.0, mass: 2.34375e-07}
 kernel: wendland_c2
-smoothing_length: {mode: constant, value: 1.5e-05}
+smoothing_length: {mode: constant, value: 1.75e-05}
 physics:
   buoyancy: {g: [0.0, -9.81], ambient_density: 1000.0, materials: [blob]}
 time:
   integrator: stokes
   # tolerance 1e-3: the t = 0 velocity then agrees with the 1e-5 solve to 1e-4 (README, 'Stokes regime')
-  stokes: {tolerance: 1.0e-3, advection: euler}
+  stokes: {tolerance: 1.0e-3, advection: euler, gradient_correction: true, shifting: 2.0, max_iterations: 5000}
   end: 2.0e5
   progress_every: 10
 output: {directory: output/blob_stokes_80, every_time: 1.0e4}

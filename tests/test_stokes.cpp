@@ -9,6 +9,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "mpi_support.hpp"
 #include "sph/Simulation.hpp"
 #include "sph/kernels/Kernels.hpp"
 
@@ -49,6 +50,18 @@ std::string stokesBox(int n, double tolerance, const std::string& advection = "e
     << "time: {integrator: stokes, stokes: {tolerance: " << tolerance << ", advection: " << advection
     << ", wall_pressure: " << wallPressure << moreStokesKeys << "}, end: 1.0e3, progress_every: 100000}\n";
   return s.str();
+}
+
+/// The centroid height, m, of the blob of the blob_stokes scenes (its particles: density 1500 kg/m^2, the
+/// rest 1000) in a gathered state (meaningful on rank 0).
+double blobCentroidHeight(const GatheredParticles& g) {
+  double mass = 0.0, moment = 0.0;
+  for (std::size_t i = 0; i < g.pos.size(); ++i)
+    if (g.rho[i] > 1250.0) {
+      mass += g.mass[i];
+      moment += g.mass[i] * g.pos[i][1];
+    }
+  return mass > 0.0 ? moment / mass : 0.0;
 }
 
 /// grad_i W_ij of the Wendland C2 kernel in 2D, written out (not through the neighbour list).
@@ -111,25 +124,22 @@ TEST(StokesSolve, SatisfiesTheDiscreteMomentumBalanceAndDivergence) {
   EXPECT_LT(worstDivergence, 1e-6);
 }
 
-// The same flow and two steps of advection on 2 ranks and on 1: the solves sum their dot products in
-// another order, so they agree to the solver tolerance, not bit for bit.
-TEST(StokesSolve, OneRankAgreesWithTwo) {
-  int rank = 0, size = 1;
+namespace {
+
+/// The scene `text` run `steps` steps on 2 ranks and on 1: velocities within `bound` of the largest speed
+/// and positions within `bound` m (the solves sum their dot products in another order, so they agree to
+/// the solver tolerance, not bit for bit).
+void expectOneRankAgreesWithTwo(const std::string& text, int steps = 2, double bound = 1e-10) {
+  int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  if (size < 2) GTEST_SKIP() << "needs 2 or more ranks";
-  // extrapolated wall pressures: the Schur complement stays well conditioned once the lattice is disturbed
-  const std::string text = stokesBox(12, 1e-11, "midpoint", "extrapolated");
   ParamTree t = ParamTree::fromString(text, "stokes_box.yaml");
   Simulation parallel(MPI_COMM_WORLD, t, kQuiet);
-  parallel.step();
-  parallel.step();
+  for (int k = 0; k < steps; ++k) parallel.step();
   const GatheredParticles par = parallel.gather();
   if (rank != 0) return;
   ParamTree ts = ParamTree::fromString(text, "stokes_box.yaml");
   Simulation serial(MPI_COMM_SELF, ts, kQuiet);
-  serial.step();
-  serial.step();
+  for (int k = 0; k < steps; ++k) serial.step();
   const GatheredParticles ser = serial.gather();
   ASSERT_EQ(par.id, ser.id);
   double worstV = 0.0, worstX = 0.0, vmax = 0.0;
@@ -139,8 +149,26 @@ TEST(StokesSolve, OneRankAgreesWithTwo) {
     worstX = std::max(worstX, norm(par.pos[i] - ser.pos[i]));
   }
   EXPECT_GT(vmax, 0.0);
-  EXPECT_LT(worstV, 1e-10);
-  EXPECT_LT(worstX, 1e-10 * 1.0);  // metres, in a 1 m box
+  EXPECT_LT(worstV, bound);
+  EXPECT_LT(worstX, bound * 1.0);  // metres, in a 1 m box
+}
+
+}  // namespace
+
+// The same flow and two midpoint steps of advection on 2 ranks and on 1.
+TEST(StokesSolve, OneRankAgreesWithTwo) {
+  if (sphtest::worldSize() < 2) GTEST_SKIP() << "needs 2 or more ranks";
+  // extrapolated wall pressures: the Schur complement stays well conditioned once the lattice is disturbed
+  expectOneRankAgreesWithTwo(stokesBox(12, 1e-11, "midpoint", "extrapolated"));
+}
+
+// The gradient correction on 2 ranks and on 1 at t = 0: L_j of the halo particles crosses the rank
+// boundary. With wall pressures as unknowns the Schur CG stagnates near 1e-4 once the particles leave the
+// lattice, so the check is the t = 0 solve at tolerance 1e-7: measured 4.2e-7 of the largest speed; the
+// bound 1e-5 (without the halo refresh of L the 2-rank solve does not converge).
+TEST(StokesSolve, CorrectedGradientsOneRankAgreesWithTwo) {
+  if (sphtest::worldSize() < 2) GTEST_SKIP() << "needs 2 or more ranks";
+  expectOneRankAgreesWithTwo(stokesBox(12, 1e-7, "euler", "unknown", ", gradient_correction: true"), 0, 1e-5);
 }
 
 // The seed's blob (cases/blob_stokes_20.yaml: 20 x 20, mu = 5e3 Pa s) at t = 0 against the FE Stokes
@@ -184,6 +212,36 @@ TEST(StokesSolve, WallRowAtTheSupportEdgeCarriesNoPressure) {
   EXPECT_NEAR(vmax / (1.9780039e-5 / 5.0e3), 1.0, 0.03);
 }
 
+// The 20 x 20 blob sinking from rest to t = 6e4 s against the quasi-steady FE track (python3 -m
+// sph.blob_track_reference: Taylor-Hood solves with the circle at 12 heights, 1/U splined and integrated):
+// the centroid sinks 1.256 R (from 4.667 R to 3.411 R above the floor). Once the particles leave the lattice
+// the uncorrected SPH divergence is not exact for linear fields, its div v = 0 rows forbid part of the
+// divergence-free motions, and the blob sinks only 0.772 R (39 % short; 40 x 40: 0.45 R, 64 % short); with
+// time.stokes.gradient_correction (Bonet & Lok) it sinks 1.375 R (9.5 % ahead; 40 x 40: 1.384 R). The bound
+// is that error plus 5 % (15 %).
+TEST(StokesSolve, CorrectedGradientsKeepTheSinkingTrackOfFiniteElements) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  double sunk[2] = {0.0, 0.0};
+  for (int corrected = 0; corrected < 2; ++corrected) {
+    ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/blob_stokes_20.yaml");
+    t.applyOverride("time.end=6.0e4");
+    t.applyOverride("output.directory=" +
+                    sphtest::sharedDirectory(MPI_COMM_WORLD, "stokes_track", std::to_string(corrected)));
+    t.applyOverride(std::string("time.stokes.gradient_correction=") + (corrected ? "true" : "false"));
+    Simulation sim(MPI_COMM_WORLD, t, kQuiet);
+    const double start = blobCentroidHeight(sim.gather());
+    sim.run();
+    const double end = blobCentroidHeight(sim.gather());
+    sunk[corrected] = (start - end) / 1.5e-4;
+    if (rank == 0)
+      std::printf("20 x 20 blob to 6e4 s, correction %d: sank %.4f R (FE 1.256 R)\n", corrected, sunk[corrected]);
+  }
+  if (rank != 0) return;
+  EXPECT_NEAR(sunk[1] / 1.256, 1.0, 0.15);
+  EXPECT_LT(sunk[0] / 1.256, 0.85);  // the uncorrected operators: too slow
+}
+
 // Mirrored wall velocities in the constraint (time.stokes.wall_velocity: mirrored, with extrapolated wall
 // pressures) on the same 20 x 20 blob against the same FE maximum: measured 1.063 of the FE's (L2 of the
 // field 0.183), against 1.219 (L2 0.317) with extrapolated wall pressures alone, the walls' constraint
@@ -209,29 +267,9 @@ TEST(StokesSolve, CoarseBlobWithMirroredWallVelocityAgainstFiniteElements) {
 // Mirrored wall velocities on 2 ranks and on 1 (two midpoint steps, as OneRankAgreesWithTwo): the
 // extension and its transpose cross the rank boundary through the halo.
 TEST(StokesSolve, MirroredWallVelocityOneRankAgreesWithTwo) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  if (size < 2) GTEST_SKIP() << "needs 2 or more ranks";
-  const std::string text = stokesBox(12, 1e-11, "midpoint", "extrapolated",
-                                     ", wall_box: {min: [0.0, 0.0], max: [1.0, 1.0]}, wall_velocity: mirrored");
-  ParamTree t = ParamTree::fromString(text, "stokes_box.yaml");
-  Simulation parallel(MPI_COMM_WORLD, t, kQuiet);
-  parallel.step();
-  parallel.step();
-  const GatheredParticles par = parallel.gather();
-  if (rank != 0) return;
-  ParamTree ts = ParamTree::fromString(text, "stokes_box.yaml");
-  Simulation serial(MPI_COMM_SELF, ts, kQuiet);
-  serial.step();
-  serial.step();
-  const GatheredParticles ser = serial.gather();
-  ASSERT_EQ(par.id, ser.id);
-  double worstV = 0.0, vmax = 0.0;
-  for (std::size_t i = 0; i < ser.id.size(); ++i) vmax = std::max(vmax, norm(ser.vel[i]));
-  for (std::size_t i = 0; i < ser.id.size(); ++i) worstV = std::max(worstV, norm(par.vel[i] - ser.vel[i]) / vmax);
-  EXPECT_GT(vmax, 0.0);
-  EXPECT_LT(worstV, 1e-10);
+  if (sphtest::worldSize() < 2) GTEST_SKIP() << "needs 2 or more ranks";
+  expectOneRankAgreesWithTwo(stokesBox(12, 1e-11, "midpoint", "extrapolated",
+                                       ", wall_box: {min: [0.0, 0.0], max: [1.0, 1.0]}, wall_velocity: mirrored"));
 }
 
 // wall_velocity: mirrored without a wall box has no faces to mirror across: refused, naming the key.

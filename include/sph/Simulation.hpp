@@ -168,6 +168,7 @@ class Simulation {
   NeighbourList candidates_;
   std::vector<Vec3> positionsAtBuild_;
   std::vector<double> hAtBuild_;
+  std::vector<Vec3> stokesShift_;  ///< the Stokes advection's particle shifts (StokesAdvection.cpp), kept between steps
   bool neighboursValid_ = false;
   long neighbourBuilds_ = 0;
   /// neighbours.skin > 0: whether the candidate lists may miss a pair, 2 max|x - x_build| +

@@ -77,12 +77,16 @@ std::unique_ptr<StokesFlow> makeStokesFlow(const ParamNode& root, const SceneCon
   // with mirrored wall velocities the box gives the faces to mirror across; the viscous block keeps the
   // wall particles' own velocities (the wall-distance extrapolation with it: L2 5.2 % against 5.1 %, README)
   settings.wallDistanceViscosity = settings.wallBox && !settings.mirroredWallVelocity;
+  settings.gradientCorrection = stokes.get<bool>("gradient_correction", false);
+  if (settings.gradientCorrection && (settings.extrapolateWallPressure || settings.mirroredWallVelocity))
+    stokes.fail("gradient_correction", "is implemented with wall_pressure: unknown and wall_velocity: prescribed only");
   settings.viscosityMean =
       viscosityMeanNamed(stokes.choice("viscosity_mean", "arithmetic", {"arithmetic", "harmonic"}));
   const bool midpoint = stokes.choice("advection", "midpoint", {"midpoint", "euler"}) == "midpoint";
   // time.courant applies to h / |v|; its solver-wide default is 0.3, the Stokes default 0.25.
   const double courantScale = time.has("courant") ? 1.0 : 0.25 / scene.time.courant;
-  return std::make_unique<StokesFlow>(settings, midpoint, courantScale);
+  const double shifting = stokes.inRange("shifting", 0.0, 0.0, 10.0);
+  return std::make_unique<StokesFlow>(settings, midpoint, courantScale, shifting);
 }
 
 }  // namespace sph

@@ -29,6 +29,13 @@ struct StokesOperators {
   bool hasPressure(std::size_t j) const { return work.hasPressure[j] > 0.5; }
   /// A pressure unknown: a fluid particle, or (wall pressure as unknowns) a wall particle with a fluid neighbour.
   bool isUnknown(std::size_t j) const { return extrapolated ? isFluid(j) : hasPressure(j); }
+  /// L_j x with the gradient correction (StokesSettings::gradientCorrection), x without it.
+  Vec3 corrected(std::size_t j, const Vec3& x) const {
+    if (work.gradientCorrection.empty()) return x;
+    const double* L = &work.gradientCorrection[9 * j];
+    return Vec3{L[0] * x[0] + L[1] * x[1] + L[2] * x[2], L[3] * x[0] + L[4] * x[1] + L[5] * x[2],
+                L[6] * x[0] + L[7] * x[1] + L[8] * x[2]};
+  }
 
   /// Before a gradient: the halo of q, and with extrapolated wall pressures q_w = sum_f W_wf q_f / sum_f W_wf
   /// on the owned wall particles (Adami, Hu & Adams 2012, J. Comput. Phys. 231:7057, eq. 27 without the
@@ -93,6 +100,15 @@ struct StokesOperators {
   void gradient(PhysicsContext& ctx, const std::vector<double>& q, std::vector<double>& out) const {
     auto gradientAt = [&](std::size_t i) {
       Vec3 g{};
+      if (!work.gradientCorrection.empty()) {
+        // row i's own column counts every pair of its row; row j's only where j carries a pressure
+        forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+          const double qj = hasPressure(pair.j) ? q[pair.j] : 0.0;
+          g += (work.volume[i] * work.volume[pair.j] * pair.G) *
+               (q[i] * corrected(i, pair.xij) + qj * corrected(pair.j, pair.xij));
+        });
+        return g;
+      }
       forEachNeighbour(p, nl, i, [&](const PairView& pair) {
         if (!hasPressure(pair.j)) return;
         g += (work.volume[i] * work.volume[pair.j] * (q[i] + q[pair.j]) * pair.G) * pair.xij;
@@ -161,7 +177,7 @@ struct StokesOperators {
       if (hasPressure(i)) {
         const Vec3 vi = value(i);
         forEachNeighbour(p, nl, i, [&](const PairView& pair) {
-          d += work.volume[pair.j] * pair.G * dot(vi - value(pair.j), pair.xij);
+          d += work.volume[pair.j] * pair.G * dot(vi - value(pair.j), corrected(i, pair.xij));
         });
         d *= work.volume[i];
       }
@@ -318,6 +334,46 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   }
   ctx.refreshHalo(work.hasPressure, 1);
   ctx.refreshHalo(work.shepard, 1);
+  // The gradient correction L_i = M_i^-1, M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij = -sum_j V_j G_ij x_ij x_ij^T
+  // over every neighbour (Bonet & Lok 1999, Comput. Methods Appl. Mech. Engrg. 180:97, eq. 40), on the
+  // particles with a pressure (their rows of B), inverted in the scene's dimensions; halo included.
+  work.gradientCorrection.clear();
+  if (settings.gradientCorrection) {
+    const int dimension = ctx.scene.dimension;
+    work.gradientCorrection.assign(9 * all, 0.0);
+    bool singular = false;
+    for (std::size_t i = 0; i < owned; ++i) {
+      double* L = &work.gradientCorrection[9 * i];
+      for (int a = 0; a < 3; ++a) L[4 * a] = 1.0;
+      if (!op.hasPressure(i)) continue;
+      double M[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+      forEachNeighbour(p, nl, i, [&](const PairView& pair) {
+        const double c = -work.volume[pair.j] * pair.G;
+        for (int a = 0; a < dimension; ++a)
+          for (int b = 0; b < dimension; ++b) M[a][b] += c * pair.xij[a] * pair.xij[b];
+      });
+      if (dimension == 1) {
+        L[0] = 1.0 / M[0][0];
+      } else if (dimension == 2) {
+        const double det = M[0][0] * M[1][1] - M[0][1] * M[1][0];
+        L[0] = M[1][1] / det, L[1] = -M[0][1] / det, L[3] = -M[1][0] / det, L[4] = M[0][0] / det;
+      } else {
+        const double det = M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) -
+                           M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                           M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) {
+            // the inverse's (a, b) entry: the cofactor of (b, a) over the determinant
+            const int r0 = (b + 1) % 3, r1 = (b + 2) % 3, c0 = (a + 1) % 3, c1 = (a + 2) % 3;
+            L[3 * a + b] = (M[r0][c0] * M[r1][c1] - M[r0][c1] * M[r1][c0]) / det;
+          }
+      }
+      for (int a = 0; a < 9; ++a) singular = singular || !std::isfinite(L[a]);
+    }
+    if (sumOver(ctx, singular ? 1.0 : 0.0) > 0.0)
+      throw CollectiveError("the Stokes gradient correction met a particle whose neighbours do not span the space");
+    ctx.refreshHalo(work.gradientCorrection, 9);
+  }
   // The signs of the mirrored extension: component a of a wall particle's velocity reverses once for each
   // face of the wall box it lies beyond, other than the faces normal to a (extendToWalls).
   if (settings.mirroredWallVelocity) {
@@ -422,7 +478,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
       Vec3 self{};
       double s = 0.0;
       forEachNeighbour(p, nl, k, [&](const PairView& pair) {
-        const Vec3 b = (work.volume[k] * work.volume[pair.j] * pair.G) * pair.xij;
+        const Vec3 b = (work.volume[k] * work.volume[pair.j] * pair.G) * op.corrected(k, pair.xij);
         self += b;
         if (op.isFluid(pair.j)) s += norm2(b) / dK[3 * pair.j];
       });

@@ -16,8 +16,8 @@ namespace sph {
 /// the Simulation itself (not a `physics` entry) when the scene says time.integrator: stokes.
 class StokesFlow final : public PhysicsTerm {
  public:
-  StokesFlow(StokesSettings settings, bool midpoint, double courantScale)
-      : settings_(settings), midpoint_(midpoint), courantScale_(courantScale) {}
+  StokesFlow(StokesSettings settings, bool midpoint, double courantScale, double shifting = 0.0)
+      : settings_(settings), midpoint_(midpoint), courantScale_(courantScale), shifting_(shifting) {}
   std::string name() const override { return "stokes_flow"; }
   Stage stage() const override { return Stage::Update; }
   void declareState(StateDeclaration& state, const SceneConfig&) override { state.uses(Field::Pressure); }
@@ -31,12 +31,16 @@ class StokesFlow final : public PhysicsTerm {
   std::string runReport() const override;
   /// Explicit midpoint advection (two solves a step) rather than explicit Euler (one).
   bool midpoint() const { return midpoint_; }
+  /// A of the particle shift dr_i = -A h_i |v_i| dt grad C_i added to each step's displacement (Lind et al.
+  /// 2012; time.stokes.shifting, 0: none).
+  double shifting() const { return shifting_; }
   const StokesStats& stats() const { return stats_; }
 
  private:
   StokesSettings settings_;
   bool midpoint_;
   double courantScale_;
+  double shifting_;
   StokesWorkspace work_;
   StokesStats stats_;
 };

@@ -29,6 +29,10 @@ struct StokesSettings {
   bool mirroredWallVelocity = false;
   Vec3 wallMin{}, wallMax{};
   double stabilisation = 0.0;  ///< beta of the pressure stabilisation C (0: none)
+  /// The kernel gradients of B and B^T corrected by L_i = (sum_j V_j (x_j - x_i) (x) grad_i W_ij)^-1 (Bonet
+  /// & Lok 1999), so the divergence of every linear field is exact on disordered particles; B^T stays B's
+  /// transpose: (B^T p)_i = sum_j V_i V_j (p_i L_i + p_j L_j) grad_i W_ij.
+  bool gradientCorrection = false;
   /// the pair viscosity of unlike materials in K: mu_i + mu_j, or 2 x their harmonic mean (ViscosityMean.hpp)
   ViscosityMean viscosityMean = ViscosityMean::Arithmetic;
 };
@@ -41,6 +45,7 @@ struct StokesWorkspace {
   std::vector<double> kDiagonal, volume, hasPressure, schurDiagonal, shepard, wallRow;
   /// mirrored wall velocities: the signs S_w, the extended velocity and the wall gradients (3 per particle)
   std::vector<double> wallSign, extended, wallGradient;
+  std::vector<double> gradientCorrection;               ///< L_i, 9 per particle (row-major), empty when off
   std::vector<double> force, velocity, pressure;        ///< F (3 per owned), v (3 per particle), p (per particle)
   std::vector<double> residual, z, direction, product;  ///< outer CG (pressure space)
   std::vector<double> gradient, correction;             ///< B^T d (3 per owned), K^-1 B^T d (3 per particle)
