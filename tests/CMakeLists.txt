@@ -129,6 +129,15 @@ if(Python3_Interpreter_FOUND)
     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
 endif()
 
+# python_blob_track_reference: the quasi-steady FE track of the sinking blob (the track integral against
+# closed forms, the circle mean, the FE sinking speed converged); exits 77 (skipped) without scikit-fem.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME python_blob_track_reference
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_blob_track_reference.py)
+  set_tests_properties(python_blob_track_reference PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/python")
+endif()
+
 # python_stokes_sphere_reference: the 3D finite-element Stokes reference of the sinking sphere (Taylor-Hood
 # on tetrahedra with the set-up's symmetry against an exact solution of the same symmetry); exits 77
 # (skipped) without scikit-fem or sympy.
