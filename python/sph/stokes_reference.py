@@ -162,8 +162,9 @@ def largest_speed_stream_function(basis, psi):
     return float(np.max(np.hypot(g[0], g[1])))
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python3 -m sph.stokes_reference", description=__doc__.splitlines()[0])
+def add_setup_arguments(ap, viscosity=1.0):
+    """The set-up's options (mesh, box, blob, density excess, gravity, viscosity), shared with
+    sph.blob_track_reference."""
     ap.add_argument("--refine", type=int, default=5, help="uniform refinements of the unit square (default 5)")
     ap.add_argument("--edge-refine", type=int, default=3, help="further refinements along the circle (default 3)")
     ap.add_argument("--length", type=float, default=1.0e-3, help="box side L, m (default 1e-3)")
@@ -171,7 +172,13 @@ def main(argv=None):
     ap.add_argument("--centre", type=float, nargs=2, default=[5.0e-4, 7.0e-4], help="blob centre, m")
     ap.add_argument("--drho", type=float, default=500.0, help="density excess, kg/m^3 (2D: kg/m^2; default 500)")
     ap.add_argument("--g", type=float, default=9.81, help="gravity, m/s^2 (default 9.81)")
-    ap.add_argument("--viscosity", type=float, default=1.0, help="mu, Pa s (default 1; outside the blob)")
+    ap.add_argument("--viscosity", type=float, default=viscosity,
+                    help=f"mu, Pa s (default {viscosity:g}; outside the blob)")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python3 -m sph.stokes_reference", description=__doc__.splitlines()[0])
+    add_setup_arguments(ap)
     ap.add_argument("--blob-viscosity", type=float, help="mu inside the blob, Pa s (default: --viscosity)")
     ap.add_argument("--grid", type=int, default=40, help="grid of cell centres for --out (default 40)")
     ap.add_argument("--out", help="write the Taylor-Hood velocity on the grid to this .npz")
