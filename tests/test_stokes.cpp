@@ -127,9 +127,9 @@ TEST(StokesSolve, SatisfiesTheDiscreteMomentumBalanceAndDivergence) {
 namespace {
 
 /// The scene `text` run `steps` steps on 2 ranks and on 1: velocities within `bound` of the largest speed
-/// and positions within `bound` m (the solves sum their dot products in another order, so they agree to
-/// the solver tolerance, not bit for bit).
-void expectOneRankAgreesWithTwo(const std::string& text, int steps = 2, double bound = 1e-10) {
+/// and positions within `bound` m (every dot product of the solve is an exact sum, ExactSum.hpp, so the
+/// two take the same iterations and agree bit for bit: bound 0).
+void expectOneRankAgreesWithTwo(const std::string& text, int steps = 2, double bound = 0.0) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   ParamTree t = ParamTree::fromString(text, "stokes_box.yaml");
@@ -149,26 +149,26 @@ void expectOneRankAgreesWithTwo(const std::string& text, int steps = 2, double b
     worstX = std::max(worstX, norm(par.pos[i] - ser.pos[i]));
   }
   EXPECT_GT(vmax, 0.0);
-  EXPECT_LT(worstV, bound);
-  EXPECT_LT(worstX, bound * 1.0);  // metres, in a 1 m box
+  EXPECT_LE(worstV, bound);
+  EXPECT_LE(worstX, bound * 1.0);  // metres, in a 1 m box
 }
 
 }  // namespace
 
-// The same flow and two midpoint steps of advection on 2 ranks and on 1.
+// The same flow and two midpoint steps of advection on 2 ranks and on 1, bit for bit.
 TEST(StokesSolve, OneRankAgreesWithTwo) {
   if (sphtest::worldSize() < 2) GTEST_SKIP() << "needs 2 or more ranks";
   // extrapolated wall pressures: the Schur complement stays well conditioned once the lattice is disturbed
   expectOneRankAgreesWithTwo(stokesBox(12, 1e-11, "midpoint", "extrapolated"));
 }
 
-// The gradient correction on 2 ranks and on 1 at t = 0: L_j of the halo particles crosses the rank
-// boundary. With wall pressures as unknowns the Schur CG stagnates near 1e-4 once the particles leave the
-// lattice, so the check is the t = 0 solve at tolerance 1e-7: measured 4.2e-7 of the largest speed; the
-// bound 1e-5 (without the halo refresh of L the 2-rank solve does not converge).
+// The gradient correction and the shift on 2 ranks and on 1, two midpoint steps at the blob scene's
+// tolerance 1e-3: L_j of the halo particles crosses the rank boundary (without its halo refresh the 2-rank
+// solve does not converge), and the shift is taken from the halo's volumes too.
 TEST(StokesSolve, CorrectedGradientsOneRankAgreesWithTwo) {
   if (sphtest::worldSize() < 2) GTEST_SKIP() << "needs 2 or more ranks";
-  expectOneRankAgreesWithTwo(stokesBox(12, 1e-7, "euler", "unknown", ", gradient_correction: true"), 0, 1e-5);
+  expectOneRankAgreesWithTwo(
+      stokesBox(12, 1e-3, "midpoint", "unknown", ", gradient_correction: true, shifting: 2.0, max_iterations: 5000"));
 }
 
 // The seed's blob (cases/blob_stokes_20.yaml: 20 x 20, mu = 5e3 Pa s) at t = 0 against the FE Stokes

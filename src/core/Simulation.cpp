@@ -350,7 +350,10 @@ PhysicsContext Simulation::physicsContext() {
         MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, comm_);
         return global;
       },
-      [this](std::vector<Vec3>& values) { exchange_.updateHaloVectorField(fluid_, values); }};
+      [this](std::vector<Vec3>& values) { exchange_.updateHaloVectorField(fluid_, values); },
+      [this](std::vector<std::int64_t>& values) {
+        MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_INT64_T, MPI_SUM, comm_);
+      }};
 }
 
 void Simulation::implicitHalfStep(double halfStep) {

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "sph/neighbours/PairView.hpp"
+#include "sph/parallel/ExactSum.hpp"
 
 namespace sph {
 namespace {
@@ -220,6 +221,10 @@ double distanceOutside(const Vec3& lo, const Vec3& hi, const Vec3& x, int dimens
 
 double sumOver(PhysicsContext& ctx, double local) { return ctx.sumOverRanks ? ctx.sumOverRanks(local) : local; }
 
+/// The exact sum over the ranks of a sum of per-particle terms (ExactSum): the same bits for any number of
+/// ranks, so the solves of 1 and N ranks take the same iterations (every dot product goes through here).
+double exactOver(PhysicsContext& ctx, const ExactSum& sum) { return sum.total(ctx.sumIntegersOverRanks); }
+
 /// Jacobi-preconditioned CG for K x = b over the owned fluid particles (x: 3 values per particle, its
 /// owned entries the first guess; b: 3 per owned). Stops at ||r||_D^-1 <= tolerance ||b||_D^-1.
 long solveViscous(PhysicsContext& ctx, const StokesOperators& op, const std::vector<double>& b, std::vector<double>& x,
@@ -229,8 +234,9 @@ long solveViscous(PhysicsContext& ctx, const StokesOperators& op, const std::vec
   std::vector<double>&r = w.innerResidual, &z = w.innerZ, &d = w.innerDirection, &q = w.innerProduct;
   ctx.refreshHalo(x, 3);
   op.viscous(x, q);
-  double bNorm = 0.0, rz = 0.0;
-  for (std::size_t i = 0; i < owned; ++i)
+  ExactSum bSum, rzSum;
+  for (std::size_t i = 0; i < owned; ++i) {
+    double rzi = 0.0, bi = 0.0;
     for (int a = 0; a < 3; ++a) {
       const std::size_t c = 3 * i + static_cast<std::size_t>(a);
       if (!op.isFluid(i)) {
@@ -240,11 +246,14 @@ long solveViscous(PhysicsContext& ctx, const StokesOperators& op, const std::vec
       r[c] = b[c] - q[c];
       z[c] = r[c] / w.kDiagonal[i];
       d[c] = z[c];
-      rz += r[c] * z[c];
-      bNorm += b[c] * b[c] / w.kDiagonal[i];
+      rzi += r[c] * z[c];
+      bi += b[c] * b[c] / w.kDiagonal[i];
     }
-  bNorm = sumOver(ctx, bNorm);
-  rz = sumOver(ctx, rz);
+    rzSum.add(rzi);
+    bSum.add(bi);
+  }
+  const double bNorm = exactOver(ctx, bSum);
+  double rz = exactOver(ctx, rzSum);
   if (!std::isfinite(bNorm) || !std::isfinite(rz))
     throw CollectiveError("the Stokes solve met a non-finite force or velocity (viscous block)");
   const double target = tolerance * tolerance * bNorm;
@@ -252,21 +261,24 @@ long solveViscous(PhysicsContext& ctx, const StokesOperators& op, const std::vec
   while (rz > target && iteration < maxIterations) {
     ctx.refreshHalo(d, 3);
     op.viscous(d, q);
-    double dq = 0.0;
-    for (std::size_t c = 0; c < 3 * owned; ++c) dq += d[c] * q[c];
-    const double alpha = rz / sumOver(ctx, dq);
-    double rzNew = 0.0;
+    ExactSum dqSum;
+    for (std::size_t i = 0; i < owned; ++i)
+      dqSum.add(d[3 * i] * q[3 * i] + d[3 * i + 1] * q[3 * i + 1] + d[3 * i + 2] * q[3 * i + 2]);
+    const double alpha = rz / exactOver(ctx, dqSum);
+    ExactSum rzNewSum;
     for (std::size_t i = 0; i < owned; ++i) {
       if (!op.isFluid(i)) continue;
+      double rzi = 0.0;
       for (int a = 0; a < 3; ++a) {
         const std::size_t c = 3 * i + static_cast<std::size_t>(a);
         x[c] += alpha * d[c];
         r[c] -= alpha * q[c];
         z[c] = r[c] / w.kDiagonal[i];
-        rzNew += r[c] * z[c];
+        rzi += r[c] * z[c];
       }
+      rzNewSum.add(rzi);
     }
-    rzNew = sumOver(ctx, rzNew);
+    const double rzNew = exactOver(ctx, rzNewSum);
     const double beta = rzNew / rz;
     rz = rzNew;
     for (std::size_t c = 0; c < 3 * owned; ++c) d[c] = z[c] + beta * d[c];
@@ -283,10 +295,10 @@ long solveViscous(PhysicsContext& ctx, const StokesOperators& op, const std::vec
 
 /// Subtract the mean over the owned pressure unknowns (all ranks) from q.
 void removeMean(PhysicsContext& ctx, const StokesOperators& op, std::vector<double>& q, double count) {
-  double s = 0.0;
+  ExactSum sum;
   for (std::size_t i = 0; i < op.owned; ++i)
-    if (op.isUnknown(i)) s += q[i];
-  const double mean = sumOver(ctx, s) / count;
+    if (op.isUnknown(i)) sum.add(q[i]);
+  const double mean = exactOver(ctx, sum) / count;
   for (std::size_t i = 0; i < op.owned; ++i)
     if (op.isUnknown(i)) q[i] -= mean;
 }
@@ -495,7 +507,7 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   // The round-off floor of the residual: the divergence rows summed without cancellation,
   // V_i sum_j V_j |G_ij| r_ij |v_i - v_j| over v0's fluid entries. A flow that is divergence-free from
   // the start (a shear flow) has a residual of round-off size, which no relative tolerance can reduce.
-  double rzFloor = 0.0;
+  ExactSum floorSum;
   for (std::size_t i = 0; i < owned; ++i) {
     if (!op.isUnknown(i)) continue;
     const Vec3 vi = op.isFluid(i) ? Vec3{v[3 * i], v[3 * i + 1], v[3 * i + 2]} : Vec3{};
@@ -506,9 +518,9 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
       a += work.volume[pair.j] * std::fabs(pair.G) * std::sqrt(pair.r2) * norm(vi - vj);
     });
     a *= work.volume[i];
-    rzFloor += a * a / work.schurDiagonal[i];
+    floorSum.add(a * a / work.schurDiagonal[i]);
   }
-  rzFloor = 1e-28 * sumOver(ctx, rzFloor);  // (1e-14)^2: a few hundred roundings of double precision
+  const double rzFloor = 1e-28 * exactOver(ctx, floorSum);  // (1e-14)^2: a few hundred roundings of double precision
   // Warm start from the pressure the particles carry (the last solve's): v0 -= K^-1 B^T p0, r -= (S + C) p0.
   double rzReference = 0.0;
   bool warm = false;
@@ -520,8 +532,9 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   if (warm) {
     removeMean(ctx, op, work.pressure, pressureCount);
     for (std::size_t i = 0; i < owned; ++i) z[i] = op.isUnknown(i) ? r[i] / work.schurDiagonal[i] : 0.0;
-    for (std::size_t i = 0; i < owned; ++i) rzReference += r[i] * z[i];
-    rzReference = sumOver(ctx, rzReference);
+    ExactSum referenceSum;
+    for (std::size_t i = 0; i < owned; ++i) referenceSum.add(r[i] * z[i]);
+    rzReference = exactOver(ctx, referenceSum);
     op.preparePressure(ctx, work.pressure);
     op.gradient(ctx, work.pressure, work.gradient);
     std::fill(work.correction.begin(), work.correction.end(), 0.0);
@@ -536,9 +549,9 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   auto precondition = [&]() {
     for (std::size_t i = 0; i < owned; ++i) z[i] = op.isUnknown(i) ? r[i] / work.schurDiagonal[i] : 0.0;
     removeMean(ctx, op, z, pressureCount);
-    double rz = 0.0;
-    for (std::size_t i = 0; i < owned; ++i) rz += r[i] * z[i];
-    return sumOver(ctx, rz);
+    ExactSum rzSum;
+    for (std::size_t i = 0; i < owned; ++i) rzSum.add(r[i] * z[i]);
+    return exactOver(ctx, rzSum);
   };
   double rz = precondition();
   const double rz0 = warm ? rzReference : rz;  // the tolerance is relative to the residual of p = 0
@@ -554,9 +567,9 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
     ctx.refreshHalo(work.correction, 3);
     op.divergence(ctx, work.correction, true, Sd);
     op.addStabilisation(d, Sd);
-    double dSd = 0.0;
-    for (std::size_t i = 0; i < owned; ++i) dSd += d[i] * Sd[i];
-    const double alpha = rz / sumOver(ctx, dSd);
+    ExactSum dSdSum;
+    for (std::size_t i = 0; i < owned; ++i) dSdSum.add(d[i] * Sd[i]);
+    const double alpha = rz / exactOver(ctx, dSdSum);
     for (std::size_t i = 0; i < owned; ++i) {
       if (!op.isUnknown(i)) continue;
       work.pressure[i] += alpha * d[i];
@@ -588,18 +601,17 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
   inner += solveViscous(ctx, op, work.gradient, v, innerTolerance, settings.maxInnerIterations);
 
   // Write back, and the dimensionless divergence sqrt(sum (h div v)^2 / sum |v|^2) as a check.
-  double speed2 = 0.0;
+  ExactSum speedSum, divSum;
   for (std::size_t i = 0; i < owned; ++i) {
     p.pressure[i] = work.pressure[i];
     if (!op.isFluid(i)) continue;
     p.vel[i] = Vec3{v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-    speed2 += norm2(p.vel[i]);
+    speedSum.add(norm2(p.vel[i]));
   }
   for (std::size_t j = 0; j < all; ++j)  // the full field (walls: their velocity) for the check
     if (!op.isFluid(j))
       for (int a = 0; a < 3; ++a) v[3 * j + static_cast<std::size_t>(a)] = p.vel[j][a];
   ctx.refreshHalo(v, 3);
-  double div2 = 0.0;
   for (std::size_t i = 0; i < owned; ++i) {
     if (!op.isFluid(i)) continue;
     const Vec3 vi{v[3 * i], v[3 * i + 1], v[3 * i + 2]};
@@ -608,10 +620,9 @@ void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWork
       const Vec3 vj{v[3 * pair.j], v[3 * pair.j + 1], v[3 * pair.j + 2]};
       div += work.volume[pair.j] * pair.G * dot(vj - vi, pair.xij);
     });
-    div2 += div * div * p.h[i] * p.h[i];
+    divSum.add(div * div * p.h[i] * p.h[i]);
   }
-  speed2 = sumOver(ctx, speed2);
-  div2 = sumOver(ctx, div2);
+  const double speed2 = exactOver(ctx, speedSum), div2 = exactOver(ctx, divSum);
   stats.lastDivergence = speed2 > 0.0 ? std::sqrt(div2 / speed2) : 0.0;
 
   stats.lastSeconds = MPI_Wtime() - start;

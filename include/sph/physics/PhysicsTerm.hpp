@@ -4,6 +4,7 @@
 // over the neighbour lists, and its time-step vote. The integrator and the run loop know terms only
 // through this interface (docs/ARCHITECTURE.md).
 #pragma once
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -31,6 +32,8 @@ struct PhysicsContext {
   std::function<double(double)> sumOverRanks{};
   /// The same for a vector field whose mirror images reverse the mirrored components (ImageRule::Vector).
   std::function<void(std::vector<Vec3>& values)> refreshHaloVectors{};
+  /// Elementwise sum of integer arrays over all ranks (collective; unset: one rank): ExactSum's limbs.
+  std::function<void(std::vector<std::int64_t>& values)> sumIntegersOverRanks{};
 };
 
 /// A limit on the time step and the name of what sets it.
