@@ -2,7 +2,7 @@
 # cases/blob_stokes.yaml, one viscosity mu = 1 Pa s everywhere: Re ~ 3e-6, so the flow is Stokes flow
 # and v mu is the same as at the seed's 5e3 Pa s): resolution (20 x 20, 40 x 40, 80 x 80 fluid
 # particles; spacing, walls, h and the blob's particle mass scaled together as in
-# cases/blob_stokes_20.yaml and blob_stokes_80.yaml) x integrator and its step:
+# cases/blob_stokes_20.yaml and cases/large/blob_stokes_80.yaml) x integrator and its step:
 #   explicit: kick-drift-kick, explicit Morris viscosity (its step is the viscous limit 0.125 h^2/nu,
 #             16 x below the acoustic one), from rest to t = 4e-4 s = 10 pressure-relaxation times
 #             mu / (rho c^2) (c = 5 m/s; the blob moves 1e-8 m, 4e-4 spacings, meanwhile);
