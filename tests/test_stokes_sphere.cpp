@@ -56,14 +56,12 @@ TEST(StokesSphere, CoarseSphereSpeedAgainstFiniteElements) {
   EXPECT_NEAR(largest / (2.081876e-5 / mu), 1.0, 0.063);
 }
 
-// The t = 0 solve on 2 ranks and on 1: the solves sum their dot products in another order, so they agree
-// to the solver tolerance, not bit for bit. In 3D neither wall form converges to the 2D test's 1e-11 (the
-// Schur-complement iteration stagnates near 2e-4 with wall pressures unknown, 2.6e-6 extrapolated), so
-// extrapolated at 1e-5, and the bound ten times the tolerance, as the 2D test's 1e-10 at 1e-11.
-// Measured: 3.0e-6 of the largest speed (at the scene's 1e-3, unknown: 2.1e-4).
+// The t = 0 solve on 2 ranks and on 1, the scene as it is (tolerance 1e-3, wall pressures unknown): every dot
+// product of the solve is an exact sum (ExactSum.hpp), so the two take the same iterations and agree bit for
+// bit. (Before the exact sums: 2.1e-4 of the largest speed at 1e-3, 3.0e-6 at 1e-5 with extrapolated walls.)
 TEST(StokesSphere, OneRankAgreesWithTwo) {
   if (sphtest::worldSize() < 2) GTEST_SKIP() << "needs 2 or more ranks";
-  const std::vector<std::string> overrides = {"time.stokes.tolerance=1e-5", "time.stokes.wall_pressure=extrapolated"};
+  const std::vector<std::string> overrides = {};
   ParamTree t = sphtest::sceneFromSource(kScene, overrides);
   Simulation parallel(MPI_COMM_WORLD, t, kQuiet);
   const GatheredParticles par = parallel.gather();
@@ -77,5 +75,5 @@ TEST(StokesSphere, OneRankAgreesWithTwo) {
   for (std::size_t i = 0; i < ser.id.size(); ++i) worstV = std::max(worstV, norm(par.vel[i] - ser.vel[i]) / vmax);
   std::printf("1 vs 2 ranks: largest velocity difference %.3e of the largest speed\n", worstV);
   EXPECT_GT(vmax, 0.0);
-  EXPECT_LT(worstV, 1e-4);  // 10 x the tolerance
+  EXPECT_EQ(worstV, 0.0);
 }
