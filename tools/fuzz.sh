@@ -14,10 +14,14 @@ build="${SPH_FUZZ_BUILD_DIR:-build-fuzz}"
 targets="${SPH_FUZZ_TARGETS:-scene_loader snapshot_reader}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 # Leak reports are off: Open MPI's own allocations at exit are reported as leaks and are not this code's.
-# Memory: an input may use at most 2 GiB (-rss_limit_mb), but a single allocation may be larger
-# (-malloc_limit_mb, allocator_may_return_null): HDF5 1.10 allocates what a corrupt size field says
+# Memory: an input may use at most 2 GiB (-rss_limit_mb), but a single allocation may be larger, up to
+# 8 GiB (-malloc_limit_mb, allocator_may_return_null): HDF5 1.10 allocates what a corrupt size field says
 # (4 GiB for a local heap, tests/bad_snapshots/local_heap_size_4gib.h5) before it finds the file
-# shorter and fails; untouched, such an allocation costs nothing, and a failed one is an error.
+# shorter and fails; untouched, such an allocation costs nothing, and a failed one is an error. But
+# AddressSanitizer writes the shadow of every allocation (1/8 of its size), so a 16 GiB one would pass
+# the RSS limit by the sanitizer's own bookkeeping (fuzz/hdf5_oom/local_heap_size_16gib.h5); above
+# 8 GiB the run stops at the allocation with its stack, and one made inside HDF5 is reported as
+# HDF5's, not failed on (below).
 export ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 
 bash tools/install_deps.sh
@@ -84,7 +88,7 @@ for target in $targets; do
   rc=0
   start=$SECONDS
   "$build/fuzz/fuzz_$target" "$corpus" "${existing[@]}" "${extra[@]}" -max_total_time="$seconds" -timeout=10 \
-    -rss_limit_mb=2048 -malloc_limit_mb=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" > "$runlog" 2>&1 || rc=$?
+    -rss_limit_mb=2048 -malloc_limit_mb=8192 -print_final_stats=1 -artifact_prefix="$artifacts/" > "$runlog" 2>&1 || rc=$?
   elapsed=$((SECONDS - start))
   execs="$(grep -aoE 'stat::number_of_executed_units: *[0-9]+' "$runlog" | grep -aoE '[0-9]+$' || true)"
   rate="$(grep -aoE 'stat::average_exec_per_sec: *[0-9]+' "$runlog" | grep -aoE '[0-9]+$' || true)"
