@@ -91,8 +91,10 @@ struct StokesStats {
 /// Elman, Silvester & Wathen 2014, Finite Elements and Fast Iterative Solvers, section 4.1). Inner:
 /// Jacobi-preconditioned CG on K for each product, to 1e-3 of the outer tolerance; a last inner solve
 /// makes v = K^-1 (F - B^T p) for the final p. Every product refreshes the halo of its argument through
-/// ctx.refreshHalo, every dot product sums through ctx.sumOverRanks. Throws CollectiveError if a
-/// solve does not converge.
+/// ctx.refreshHalo; every dot product is an exact sum over the ranks (ExactSum, through
+/// ctx.sumIntegersOverRanks), so 1 and N ranks take the same iterations and give the same bits. With
+/// settings.gradientCorrection the kernel gradients of B are L_i grad_i W_ij (StokesSettings) and B^T is
+/// their transpose. Throws CollectiveError if a solve does not converge.
 void solveStokes(PhysicsContext& ctx, const StokesSettings& settings, StokesWorkspace& work, StokesStats& stats);
 
 }  // namespace sph
