@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "mpi_support.hpp"
 #include "sph/Simulation.hpp"
@@ -62,6 +64,18 @@ double blobCentroidHeight(const GatheredParticles& g) {
       moment += g.mass[i] * g.pos[i][1];
     }
   return mass > 0.0 ? moment / mass : 0.0;
+}
+
+/// The largest speed of the t = 0 solve of `scene` (relative to the source tree) with `overrides` applied,
+/// m/s, on rank 0 (0 elsewhere).
+double largestSpeedAtStart(const std::string& scene, const std::vector<std::string>& overrides) {
+  ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/" + scene);
+  for (const std::string& o : overrides) t.applyOverride(o);
+  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
+  const GatheredParticles g = sim.gather();
+  double vmax = 0.0;
+  for (const Vec3& v : g.vel) vmax = std::max(vmax, norm(v));
+  return vmax;
 }
 
 /// grad_i W_ij of the Wendland C2 kernel in 2D, written out (not through the neighbour list).
@@ -180,13 +194,8 @@ TEST(StokesSolve, CorrectedGradientsOneRankAgreesWithTwo) {
 TEST(StokesSolve, CoarseBlobSpeedAgainstFiniteElements) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/blob_stokes_20.yaml");
-  t.applyOverride("time.stokes.tolerance=1e-5");
-  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
-  const GatheredParticles g = sim.gather();
+  const double vmax = largestSpeedAtStart("cases/blob_stokes_20.yaml", {"time.stokes.tolerance=1e-5"});
   if (rank != 0) return;
-  double vmax = 0.0;
-  for (const Vec3& v : g.vel) vmax = std::max(vmax, norm(v));
   const double fe = 1.943023e-5 / 5.0e3;
   EXPECT_NEAR(vmax / fe, 1.0, 0.06);
 }
@@ -201,14 +210,9 @@ TEST(StokesSolve, CoarseBlobSpeedAgainstFiniteElements) {
 TEST(StokesSolve, WallRowAtTheSupportEdgeCarriesNoPressure) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/blob_stokes.yaml");
-  t.applyOverride("smoothing_length.value=3.75e-5");
-  t.applyOverride("time.stokes.tolerance=1e-3");
-  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
-  const GatheredParticles g = sim.gather();
+  const double vmax =
+      largestSpeedAtStart("cases/blob_stokes.yaml", {"smoothing_length.value=3.75e-5", "time.stokes.tolerance=1e-3"});
   if (rank != 0) return;
-  double vmax = 0.0;
-  for (const Vec3& v : g.vel) vmax = std::max(vmax, norm(v));
   EXPECT_NEAR(vmax / (1.9780039e-5 / 5.0e3), 1.0, 0.03);
 }
 
@@ -250,16 +254,11 @@ TEST(StokesSolve, CorrectedGradientsKeepTheSinkingTrackOfFiniteElements) {
 TEST(StokesSolve, CoarseBlobWithMirroredWallVelocityAgainstFiniteElements) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/blob_stokes_20.yaml");
-  t.applyOverride("time.stokes.tolerance=1e-5");
-  t.applyOverride("time.stokes.wall_pressure=extrapolated");
-  t.applyOverride("time.stokes.wall_box={min: [0.0, 0.0], max: [1.0e-3, 1.0e-3]}");
-  t.applyOverride("time.stokes.wall_velocity=mirrored");
-  Simulation sim(MPI_COMM_WORLD, t, kQuiet);
-  const GatheredParticles g = sim.gather();
+  const double vmax = largestSpeedAtStart(
+      "cases/blob_stokes_20.yaml",
+      {"time.stokes.tolerance=1e-5", "time.stokes.wall_pressure=extrapolated",
+       "time.stokes.wall_box={min: [0.0, 0.0], max: [1.0e-3, 1.0e-3]}", "time.stokes.wall_velocity=mirrored"});
   if (rank != 0) return;
-  double vmax = 0.0;
-  for (const Vec3& v : g.vel) vmax = std::max(vmax, norm(v));
   const double fe = 1.943023e-5 / 5.0e3;
   EXPECT_NEAR(vmax / fe, 1.0, 0.073);
 }
@@ -391,15 +390,10 @@ TEST(StokesSolve, CoarseContrastBlobSpeedAgainstFiniteElements) {
   double ratio[2] = {0.0, 0.0};
   const char* means[2] = {"harmonic", "arithmetic"};
   for (int m = 0; m < 2; ++m) {
-    ParamTree t = ParamTree::fromFile(std::string(SPH_SOURCE_DIR) + "/cases/blob_stokes_20.yaml");
-    t.applyOverride("time.stokes.tolerance=1e-5");
-    t.applyOverride("materials.1.viscosity=5e5");
-    t.applyOverride(std::string("time.stokes.viscosity_mean=") + means[m]);
-    Simulation sim(MPI_COMM_WORLD, t, kQuiet);
-    const GatheredParticles g = sim.gather();
+    const double vmax =
+        largestSpeedAtStart("cases/blob_stokes_20.yaml", {"time.stokes.tolerance=1e-5", "materials.1.viscosity=5e5",
+                                                          std::string("time.stokes.viscosity_mean=") + means[m]});
     if (rank != 0) continue;
-    double vmax = 0.0;
-    for (const Vec3& v : g.vel) vmax = std::max(vmax, norm(v));
     ratio[m] = vmax / fe;
     std::printf("contrast blob 20 x 20, %s mean: max speed / FE %.4f\n", means[m], ratio[m]);
   }
