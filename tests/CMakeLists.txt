@@ -92,6 +92,11 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME python_sedov
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_sedov.py)
   set_tests_properties(python_sedov PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${SPH_PYTHON_ENV}")
+  # python_smoothed_profile: the kernel convolution of the exact Sedov density (the peak measure's
+  # bias, sph.compare_sedov) against kernel sums over particles laid out with that density.
+  add_test(NAME python_smoothed_profile
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/python/tests/test_smoothed_profile.py)
+  set_tests_properties(python_smoothed_profile PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 ENVIRONMENT "${SPH_PYTHON_ENV}")
   # python_compare_snapshots: the before/after tool matches particles by id and never reports
   # "identical" for a path with nothing to compare.
   add_test(NAME python_compare_snapshots

@@ -10,6 +10,12 @@ gamma, the first lattice's density, the first deposit's centre; each can be give
 
 - shock radius: the centre of the radial bin (width 0.5 % of the exact R) of the largest mean
   particle density, and its relative error against R (the issue's measure, as used for PySPH);
+- the same measure on the exact solution smoothed by the run's kernel (sph.smoothed_profile) at the
+  median smoothing length h_s of the particles within 2.5 bins of the measured peak (those whose
+  densities make it): R_kern / R - 1 is where a perfect
+  solution at that resolution would put the peak (the measure's own bias: the smoothed shell peaks
+  behind R), and R_sph / R_kern - 1 the run's radius against it (nan for a kernel sph.kernels lacks);
+  likewise the smoothed solution's peak density against the exact post-shock one (column kern);
 - peak density: that largest bin mean against the exact post-shock density (gamma+1)/(gamma-1) rho0;
 - L1 density: the mean over the particles within 1.2 R of |rho_i - rho_exact(r_i)|, and the same
   divided by rho0 (the particle-mean norm of the Sod tables' PySPH numbers);
@@ -34,6 +40,8 @@ import sys
 import numpy as np
 
 from sph.sedov import SedovSolution
+from sph.smoothed_profile import smoothed_sedov_peak
+from sph.kernels import KERNELS
 from sph.snapshot import read_snapshot, snapshot_paths
 
 
@@ -109,8 +117,16 @@ def measure(snap, sol, energy, rho0, centre, e0):
         resid = snap.rho[sel] - np.mean(snap.rho[sel]) - slope * dr
         scatters.append(float(np.std(resid) / np.mean(snap.rho[sel])))
     drift = (total_energy(snap) - e0) / e0
+    # The peak measure on the exact solution smoothed at the shock particles' h.
+    shell = np.abs(r - shock_r) <= 2.5 * width  # the particles of the measured peak and its neighbour bins
+    h_shock = float(np.median(snap.h[shell])) if np.any(shell) else float("nan")
+    r_kernel, peak_kernel = float("nan"), float("nan")
+    if snap.kernel in KERNELS and np.isfinite(h_shock):
+        r_kernel, peak_kernel = smoothed_sedov_peak(sol, t, energy, rho0, h_shock, snap.kernel)
     return {
         "time": t, "R_exact": R, "R_sph": shock_r, "R_error": shock_r / R - 1.0,
+        "h_shock": h_shock, "R_kernel": r_kernel, "R_kernel_bias": r_kernel / R - 1.0,
+        "R_error_vs_kernel": shock_r / r_kernel - 1.0, "peak_kernel_fraction": peak_kernel / rho2,
         "peak_rho": peak_rho, "peak_exact": rho2, "peak_fraction": peak_rho / rho2,
         "L1_rho": l1, "scatter_max": max(scatters) if scatters else float("nan"),
         "scatter_mean": float(np.mean(scatters)) if scatters else float("nan"), "energy_drift": drift,
@@ -120,7 +136,9 @@ def measure(snap, sol, energy, rho0, centre, e0):
 
 def write_errors_yaml(m, rho0, path):
     """The measures of one snapshot (measure()'s dict) as flat YAML, one key a line."""
-    values = {"time": m["time"], "shock_radius_error": m["R_error"], "peak_fraction": m["peak_fraction"],
+    values = {"time": m["time"], "shock_radius_error": m["R_error"],
+              "shock_radius_kernel_bias": m["R_kernel_bias"], "shock_radius_error_vs_kernel": m["R_error_vs_kernel"],
+              "peak_fraction": m["peak_fraction"], "peak_fraction_kernel": m["peak_kernel_fraction"],
               "l1_density": m["L1_rho"], "l1_density_relative": m["L1_rho"] / rho0, "scatter_max": m["scatter_max"],
               "scatter_mean": m["scatter_mean"], "energy_drift": m["energy_drift"]}
     with open(path, "w") as f:
@@ -187,17 +205,17 @@ def main(argv=None):
     e0 = total_energy(first)
     print("E = %g, gamma = %.6g, rho0 = %g, xi0 = %.6f, E_tot(t=%g) = %.9g" % (energy, gamma, rho0, sol.xi0,
                                                                           first.time, e0))
-    print("%-8s %-8s %-8s %-9s %-7s %-6s %-8s %-9s %-9s %-10s" % ("t", "R_exact", "R_sph", "R_err", "peak",
-                                                                   "/exact", "L1_rho", "scat_max", "scat_mean",
-                                                                   "E_drift"))
+    print("%-8s %-8s %-8s %-9s %-9s %-9s %-7s %-6s %-6s %-8s %-9s %-9s %-10s" % (
+        "t", "R_exact", "R_sph", "R_err", "Rkern_err", "R/R_kern", "peak", "/exact", "kern", "L1_rho", "scat_max", "scat_mean",
+        "E_drift"))
     selected = paths[1:] if args.snapshots == "all" else paths[-1:]
     snap = None
     for p in selected:
         snap = read_snapshot(p)
         m = measure(snap, sol, energy, rho0, centre, e0)
-        print("%-8.4g %-8.5f %-8.5f %-+9.4f %-7.4f %-6.3f %-8.5f %-9.4f %-9.4f %-+10.2e" % (
-            m["time"], m["R_exact"], m["R_sph"], m["R_error"], m["peak_rho"], m["peak_fraction"], m["L1_rho"],
-            m["scatter_max"], m["scatter_mean"], m["energy_drift"]))
+        print("%-8.4g %-8.5f %-8.5f %-+9.4f %-+9.4f %-+9.4f %-7.4f %-6.3f %-6.3f %-8.5f %-9.4f %-9.4f %-+10.2e" % (
+            m["time"], m["R_exact"], m["R_sph"], m["R_error"], m["R_kernel_bias"], m["R_error_vs_kernel"],
+            m["peak_rho"], m["peak_fraction"], m["peak_kernel_fraction"], m["L1_rho"], m["scatter_max"], m["scatter_mean"], m["energy_drift"]))
     if args.errors_yaml:
         write_errors_yaml(m, rho0, os.path.join(args.output_dir, args.errors_yaml))
     if args.figure:
