@@ -29,6 +29,8 @@ physics:
   buoyancy: {g: [0.0, 0.0, -9.81], ambient_density: 1000.0, materials: [sphere]}
 time:
   integrator: stokes
+  # No pressure stabilisation: this scene is the t = 0 check against FE (tests/test_stokes_sphere.cpp);
+  # for runs from rest add time.stokes.pressure_stabilisation=1e-3 as the cases/large/ spheres do.
   stokes: {tolerance: 1.0e-3, advection: midpoint}
   end: 1.0e5
   progress_every: 1

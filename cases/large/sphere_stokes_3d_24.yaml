@@ -28,7 +28,11 @@ physics:
   buoyancy: {g: [0.0, 0.0, -9.81], ambient_density: 1000.0, materials: [sphere]}
 time:
   integrator: stokes
-  stokes: {tolerance: 1.0e-3, advection: midpoint}
+  # pressure_stabilisation 1e-3 (Brezzi-Pitkaranta): without it the solve on the perfect lattice leaves
+  # near-null pressure modes to the iteration, and the first solve off the lattice gives another flow
+  # (the sphere at 0.13-0.4 of its t = 0 speed after step 1); with it the flow is continuous from t = 0
+  # (24^3: SPH / FE 1.094 at t = 0 with it, 1.027 without; README, 'A sphere sinking in 3D').
+  stokes: {tolerance: 1.0e-3, advection: midpoint, pressure_stabilisation: 1.0e-3}
   end: 1.0e5
   progress_every: 1
 output: {directory: output/sphere_stokes_3d_24, every_time: 1.0e4}
