@@ -6,7 +6,8 @@
 For each snapshot after the first (t > 0) of the run in OUTPUT_DIR (snapshots read by sph.snapshot),
 against the exact solution at the snapshot's time (E, gamma, rho0 and the blast centre from the
 run's used_parameters.yaml: the sum of initial_conditions.energy_deposits, the first material's
-gamma, the first lattice's density, the first deposit's centre; each can be given instead):
+gamma, the first lattice's density (initial conditions from a file: the first snapshot's mass over
+the domain's volume), the first deposit's centre; each can be given instead):
 
 - shock radius: the centre of the radial bin (width 0.5 % of the exact R) of the largest mean
   particle density, and its relative error against R (the issue's measure, as used for PySPH);
@@ -69,6 +70,25 @@ def scene_parameters(output_dir):
     except (KeyError, IndexError, TypeError):
         pass
     return energy, gamma, rho0, centre
+
+
+def filled_box_density(output_dir, snap):
+    """Total mass of the fluid in `snap` over the volume of the scene's domain (used_parameters.yaml): the
+    ambient density of a blast whose initial conditions fill the box (a file, e.g. a glass); None
+    without a domain."""
+    path = os.path.join(output_dir, "used_parameters.yaml")
+    if not os.path.exists(path):
+        return None
+    import yaml
+
+    with open(path) as f:
+        domain = (yaml.safe_load(f) or {}).get("domain") or {}
+    try:
+        lo, hi = [float(x) for x in domain["min"]], [float(x) for x in domain["max"]]
+    except (KeyError, TypeError, ValueError):
+        return None
+    volume = float(np.prod([b - a for a, b in zip(lo[:snap.dimension], hi[:snap.dimension])]))
+    return float(np.sum(snap.mass)) / volume if volume > 0 else None
 
 
 def total_energy(snap):
@@ -194,12 +214,18 @@ def main(argv=None):
     gamma = args.gamma if args.gamma is not None else gamma
     rho0 = args.rho0 if args.rho0 is not None else rho0
     centre = args.center if args.center is not None else centre
-    if None in (energy, gamma, rho0) or centre is None:
-        sys.exit("compare_sedov: give --energy, --gamma, --rho0 and --center (no used_parameters.yaml to read them from)")
     paths = snapshot_paths(args.output_dir)
     if len(paths) < 2:
         sys.exit("compare_sedov: %s holds fewer than two snapshots" % args.output_dir)
     first = read_snapshot(paths[0])
+    if rho0 is None:  # initial conditions from a file (a glass): the mass of the first snapshot over the box
+        rho0 = filled_box_density(args.output_dir, first)
+        if rho0 is None:
+            sys.exit("compare_sedov: give --rho0 (no lattice density and no domain in used_parameters.yaml)")
+        print("rho0 = %.6g: the first snapshot's mass over the domain's volume (no lattice density in the scene; "
+              "--rho0 sets it)" % rho0)
+    if None in (energy, gamma) or centre is None:
+        sys.exit("compare_sedov: give --energy, --gamma and --center (no used_parameters.yaml to read them from)")
     sol = SedovSolution(first.dimension, gamma)
     centre = list(centre) + [0.0] * (3 - len(centre))
     e0 = total_energy(first)
