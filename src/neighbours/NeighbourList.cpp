@@ -94,6 +94,16 @@ template <class KD, class KG> struct PairKernels {
   }
 };
 
+/// Opens particle i's list (its offset) and returns its self-weight W(0, h_i), kept in selfW unless the
+/// list sums the density (then the sum starts from it).
+template <bool SumDensity, class KD, class KG>
+inline double startList(const Particles& p, PairKernels<KD, KG>& kernels, std::size_t i, NeighbourList& out) {
+  out.offset[i] = out.index.size();
+  const double wSelf = kernels.kd.W(0.0, p.h[i]);
+  if constexpr (!SumDensity) out.selfW[i] = wSelf;
+  return wSelf;
+}
+
 /// Appends neighbour j (at r_ij^2 = r2) to the list being built, with G_ij, W_ij when StoreW, and
 /// m_j W_ij added to the density sum `rho` when SumDensity (the summation density's term, in the
 /// list's order).
@@ -176,9 +186,7 @@ void pairLoop(const Particles& p, const CellGrid& grid, const CellIndexing& cell
   for (std::size_t s = 0; s < sorted.size(); ++s) packed[s] = {p.pos[sorted[s]], p.h[sorted[s]]};
   const int reach[3] = {1, dim >= 2 ? 1 : 0, dim >= 3 ? 1 : 0};
   for (std::size_t i = 0; i < nOwned; ++i) {
-    out.offset[i] = out.index.size();
-    const double wSelf = kernels.kd.W(0.0, p.h[i]);
-    if constexpr (!SumDensity) out.selfW[i] = wSelf;
+    const double wSelf = startList<SumDensity>(p, kernels, i, out);
     const Vec3 xi = p.pos[i];
     const double hi = p.h[i];
     long ci[3];
@@ -238,9 +246,7 @@ void pairLoopRefined(const Particles& p, const CellGrid& grid, const CellIndexin
     return std::max(0.0, std::fabs(x - centre) - 0.5 * size - 1e-9 * size);
   };
   for (std::size_t i = 0; i < nOwned; ++i) {
-    out.offset[i] = out.index.size();
-    const double wSelf = kernels.kd.W(0.0, p.h[i]);
-    if constexpr (!SumDensity) out.selfW[i] = wSelf;
+    const double wSelf = startList<SumDensity>(p, kernels, i, out);
     const Vec3 xi = p.pos[i];
     const double hi = p.h[i];
     long ci[3];
@@ -372,9 +378,7 @@ void refreshNeighbourList(const Particles& p, const KernelPair& kernels, int dim
         withListContents(out, [&](auto storeW, auto sumDensity) {
           constexpr bool StoreW = decltype(storeW)::value, SumDensity = decltype(sumDensity)::value;
           for (std::size_t i = 0; i < nOwned; ++i) {
-            out.offset[i] = out.index.size();
-            const double wSelf = pairKernels.kd.W(0.0, p.h[i]);
-            if constexpr (!SumDensity) out.selfW[i] = wSelf;
+            const double wSelf = startList<SumDensity>(p, pairKernels, i, out);
             const Vec3 xi = p.pos[i];
             const double hi = p.h[i];
             double rho = SumDensity ? p.mass[i] * wSelf : 0.0;
