@@ -85,7 +85,7 @@ TEST(StokesSphere, OneRankAgreesWithTwo) {
 // speed after one Euler step is 0.398 of its t = 0 value (24^3: 0.127; then 1.0 again at step 2), with
 // the fluid pressure shifted by tens of Pa against the walls' (README, 'A sphere sinking in 3D'). With
 // beta 1e-3 it changes by 0.05 % in the first step (measured 3.6653, 3.6671e-9 m/s; 3.6645e-9 after a second);
-// the bound is 1 %, and the same test without the stabilisation fails it (0.398). One step: the solves cost
+// the bound is 0.5 %, and the same test without the stabilisation fails it (0.398). One step: the solves cost
 // about 60 s each under the sanitizers.
 TEST(StokesSphere, StabilisedFlowIsContinuousFromTheLattice) {
   const std::vector<std::string> overrides = {"time.stokes.pressure_stabilisation=1e-3", "time.stokes.advection=euler",
@@ -104,5 +104,5 @@ TEST(StokesSphere, StabilisedFlowIsContinuousFromTheLattice) {
   sphereSpeeds(g, mean, largest);
   std::printf("after one step: sphere mean v_z %.6e m/s (t = 0: %.6e)\n", mean, start);
   EXPECT_LT(start, 0.0);
-  EXPECT_NEAR(mean / start, 1.0, 0.01);
+  EXPECT_NEAR(mean / start, 1.0, 0.005);
 }

@@ -10,7 +10,7 @@ Independent truths:
   summed with the Wendland C2 kernel at constant h over a k-d tree (scipy), binned in 0.5 % of R as
   sph.compare_sedov bins a run. Its peak bin must be that of smoothed_sedov_peak to within one bin
   (the measure's resolution; the lattice's discreteness moves the particle peak by up to a bin) and
-  its peak density within 3 %. Measured when written: 2D dx 0.005, h 0.0047: both -1.75 %, 0.849
+  its peak density within 2 %. Measured when written: 2D dx 0.005, h 0.0047: both -1.75 %, 0.849
   against 0.843 of the exact post-shock density; 3D dx 0.025, h 0.0276: -4.25 % against -3.75 %
   (one bin), 0.545 against 0.540.
 """
@@ -80,7 +80,7 @@ for dim, dx in ((2, 0.005), (3, 0.025)):
     print("%dD dx %.4g h %.4g: particles peak at %+.4f R (%.3f of exact), smoothed exact %+.4f R (%.3f)"
           % (dim, dx, h, part_r, part_rho, smooth_r, smooth_rho))
     check(abs(part_r - smooth_r) <= 0.005 + 1e-12, "%dD: peak radius of the particle sums within one bin of the convolution" % dim)
-    check(abs(part_rho / smooth_rho - 1.0) < 0.03, "%dD: peak density of the particle sums within 3 %% of the convolution" % dim)
+    check(abs(part_rho / smooth_rho - 1.0) < 0.02, "%dD: peak density of the particle sums within 2 %% of the convolution" % dim)
     check(smooth_r < -0.01, "%dD: at this h the smoothed peak lies behind R by more than 1 %% (the measure's bias)" % dim)
 
 if failures:
